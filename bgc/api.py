@@ -5,6 +5,7 @@
 """
 from __future__ import annotations
 
+import os
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -17,7 +18,7 @@ from .passes.elaborate import elaborate
 from .passes.equations import derive_equations
 from .passes.reduce import reduce_equations
 from .schema import validate_model
-from .source import SourceDoc, load_source
+from .source import SourceDoc, load_source, read_text_file
 
 
 @dataclass
@@ -196,30 +197,39 @@ def model_files(paths, submodels: bool = True) -> list[Path]:
     """Expand files and folders (recursively: *.yaml, *.yml that look like models);
     with submodels=False, leave out files that declare `ports:` (library submodels)."""
     out: list[Path] = []
-    for p in map(Path, paths):
-        if p.is_dir():
+    for given in paths:
+        if str(given) == "":
+            raise UsageError("an empty string is not a file or folder name")
+        p = Path(given)
+        try:
+            folder, exists = p.is_dir(), os.path.lexists(p)
+        except (OSError, ValueError) as exc:  # a name the system cannot use (too long, NUL byte)
+            raise UsageError(f"cannot use '{_shorter(str(p))}' as a file or folder name: "
+                             f"{getattr(exc, 'strerror', None) or exc}") from None
+        if folder:
             for f in sorted(list(p.rglob("*.yaml")) + list(p.rglob("*.yml"))):
                 if _looks_like_model(f) and (submodels or not is_submodel_file(f)):
                     out.append(f)
-        elif p.exists():
-            out.append(p)
+        elif exists:
+            out.append(p)  # unreadable files (devices, huge files) are reported by load_source
         else:
             raise UsageError(f"no such file or folder: {p}")
     return out
 
 
+def _shorter(text: str, width: int = 60) -> str:
+    return text if len(text) <= width else text[:width - 3] + "..."
+
+
 def is_submodel_file(f: Path) -> bool:
     """A model file that declares ports (meant to be instantiated, not run on its own)."""
-    try:
-        return any(line.startswith("ports:") for line in f.read_text(encoding="utf-8", errors="replace").splitlines())
-    except OSError:
-        return False
+    text, _ = read_text_file(f)
+    return text is not None and any(line.startswith("ports:") for line in text.splitlines())
 
 
 def _looks_like_model(f: Path) -> bool:
-    try:
-        head = f.read_text(encoding="utf-8", errors="replace")  # whole file: headers may be long
-    except OSError:
+    head, _ = read_text_file(f)  # whole file (headers may be long); only regular files of bounded size
+    if head is None:
         return False
     lines = head.splitlines()
     return any(line.startswith("bgc:") for line in lines) and not any(line.startswith("scenario:") for line in lines)
@@ -230,7 +240,12 @@ def check(paths, preferred: str = "integral") -> list[CheckReport]:
         paths = [paths]
     if preferred not in {"integral", "derivative"}:
         raise UsageError("preferred must be 'integral' or 'derivative'")
-    return [check_model(p, preferred) for p in model_files(paths)]
+    files = model_files(paths)
+    if not files:  # only folders without model files were given: say so rather than print nothing
+        where = ", ".join(_shorter(str(p)) for p in paths)
+        raise UsageError(f"nothing to check: no model files (*.yaml or *.yml with a 'bgc:' line and no "
+                         f"'scenario:' line) in {where}")
+    return [check_model(p, preferred) for p in files]
 
 
 def compile_model(path: str | Path, text: str | None = None) -> StateEquations:

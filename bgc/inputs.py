@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import bisect
 import csv
+import io
 import json
 import math
 from dataclasses import dataclass
@@ -20,6 +21,7 @@ import sympy as sp
 from .errors import Diagnostic, Span, error
 from .expr import DictNamespace, parse_expression
 from .naming import TIME, py_name, sym
+from .source import read_text_file
 from . import scenario as sc
 
 MAX_BREAKPOINTS = 10000
@@ -113,9 +115,11 @@ def make_signal(name: str, spec, t_end: float, base_dir: Path, parameters: dict[
     if isinstance(spec, sc.Table):
         if spec.csv is not None:
             path = (base_dir / spec.csv)
+            text, problem = read_text_file(path)  # regular files of bounded size only
+            if text is None:
+                return None, [error("BGC601", f"input '{name}': cannot read table {path}: {problem}", span)]
             try:
-                with path.open(newline="", encoding="utf-8") as fh:
-                    rows = list(csv.DictReader(fh))
+                rows = list(csv.DictReader(io.StringIO(text, newline="")))
                 tt = np.array([float(r[spec.time_column]) for r in rows])
                 vv = np.array([float(r[spec.value_column]) for r in rows])
             except (OSError, KeyError, ValueError, TypeError) as exc:

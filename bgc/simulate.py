@@ -25,6 +25,7 @@ from . import __version__
 from .errors import ModelError, SimulationError, UsageError, error
 from .inputs import InputSignal, make_signal
 from .scenario import ScenarioFile, load_scenario
+from .source import file_problem, printable
 
 METHODS = {"RK45": integrate.RK45, "DOP853": integrate.DOP853, "Radau": integrate.Radau,
            "BDF": integrate.BDF, "LSODA": integrate.LSODA}
@@ -339,9 +340,12 @@ def prepare(scenario_path: str | Path, overrides: dict | None = None, t_end: flo
     if sc is None:
         raise ModelError(diags)
     model_path = (scenario_path.parent / sc.model)
-    if not model_path.exists():
-        raise ModelError([error("BGC601", f"model file '{sc.model}' not found (looked for {model_path})",
-                                doc.span(("model",)))])
+    problem = file_problem(model_path) if sc.model.strip() else "the name is empty"
+    if problem is not None:
+        shown = printable(sc.model if len(sc.model) <= 60 else sc.model[:57] + "...")
+        where = "" if len(str(model_path)) > 200 else f" (looked for {printable(str(model_path))})"
+        what = "not found" if problem == "No such file or directory" else f"cannot be read: {problem}"
+        raise ModelError([error("BGC601", f"model file '{shown}' {what}{where}", doc.span(("model",)))])
     mod, model_sha, _ = load_generated(model_path, use_cache=use_cache)
     diags = []
     values = dict(zip(mod.PARAMETERS, mod.PARAMETER_DEFAULTS))

@@ -9,6 +9,8 @@ absurdly deep nesting all come back as diagnostics.
 """
 from __future__ import annotations
 
+import os
+import stat
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -21,6 +23,7 @@ PathKey = tuple  # tuple of str | int, e.g. ("elements", "tyre", "stiffness")
 
 MAX_NESTING = 100           # mappings/sequences inside each other
 MAX_ALIAS_EXPANSION = 100_000  # nodes copied by aliases (guards "billion laughs")
+MAX_FILE_BYTES = 16 * 1024 * 1024  # a model, scenario or table file larger than this is refused
 
 # the only tags a model file may carry (implicit, or written as !!str etc.)
 _YAML = "tag:yaml.org,2002:"
@@ -214,6 +217,11 @@ def _one_line(msg: str) -> str:
 _CONTROL = {c: repr(chr(c))[1:-1] for c in list(range(32)) + [127]}
 
 
+def printable(text: str) -> str:
+    """`text` with line breaks and other control characters shown escaped."""
+    return text if text.isprintable() else text.translate(_CONTROL)
+
+
 def one_line(diags: list[Diagnostic]) -> list[Diagnostic]:
     """Diagnostics whose message and suggestion are single lines: user text quoted in a
     message may hold line breaks or other control characters; they are shown escaped."""
@@ -230,17 +238,54 @@ def one_line(diags: list[Diagnostic]) -> list[Diagnostic]:
     return out
 
 
+def file_problem(path: str | Path) -> str | None:
+    """Why `path` cannot be read as a text file of bgc's, or None when it can.
+
+    Only regular files are read: a folder, a device such as /dev/zero (which reads
+    for ever) or a FIFO is refused, and so is a file over MAX_FILE_BYTES. Names the
+    system cannot use (too long, NUL bytes, empty) are reasons too, not exceptions.
+    """
+    if str(path) == "":
+        return "the file name is empty"
+    try:
+        st = os.stat(path)
+    except ValueError as exc:  # e.g. an embedded NUL byte
+        return f"unusable file name ({exc})"
+    except OSError as exc:
+        return exc.strerror or str(exc)
+    if stat.S_ISDIR(st.st_mode):
+        return "it is a folder, not a file"
+    if not stat.S_ISREG(st.st_mode):
+        return "it is not a regular file (a device, pipe or socket)"
+    if st.st_size > MAX_FILE_BYTES:
+        return f"it is larger than {MAX_FILE_BYTES // (1024 * 1024)} MB ({st.st_size} bytes)"
+    return None
+
+
+def read_text_file(path: str | Path) -> tuple[str | None, str | None]:
+    """(text, None) of a regular UTF-8 file of at most MAX_FILE_BYTES, or (None, reason)."""
+    problem = file_problem(path)
+    if problem is not None:
+        return None, problem
+    try:
+        with open(path, "rb") as fh:
+            data = fh.read(MAX_FILE_BYTES + 1)  # bounded even if the file grows meanwhile
+    except (OSError, ValueError) as exc:
+        return None, (exc.strerror if isinstance(exc, OSError) and exc.strerror else str(exc))
+    if len(data) > MAX_FILE_BYTES:
+        return None, f"it is larger than {MAX_FILE_BYTES // (1024 * 1024)} MB"
+    try:
+        return data.decode("utf-8"), None
+    except UnicodeDecodeError as exc:
+        return None, f"it is not UTF-8 text ({exc.reason} at byte {exc.start})"
+
+
 def load_source(path: str | Path, text: str | None = None) -> tuple[SourceDoc | None, list[Diagnostic]]:
     file = str(path)
     if text is None:
-        try:
-            text = Path(path).read_text(encoding="utf-8")
-        except UnicodeDecodeError as exc:
-            return None, [error("BGC001", f"cannot read file: it is not UTF-8 text ({exc.reason} at byte {exc.start})",
-                                Span(file))]
-        except (OSError, ValueError) as exc:
-            reason = exc.strerror if isinstance(exc, OSError) and exc.strerror else str(exc)
-            return None, [error("BGC001", f"cannot read file: {reason}", Span(file))]
+        text, problem = read_text_file(path)
+        if text is None:
+            return None, [error("BGC001", f"cannot read file: {problem}", Span(file))]
     return parse_source(file, text)
 
 

@@ -9,6 +9,7 @@ from typing import List
 import typer
 
 from .. import api
+from ..source import read_text_file
 from .render import print_diagnostics
 
 
@@ -26,10 +27,7 @@ def _source_text(report) -> str | None:
     """The text diagnostics point into; read again when the YAML did not even parse."""
     if report.doc is not None:
         return report.doc.text
-    try:
-        return Path(report.file).read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError, ValueError):
-        return None
+    return read_text_file(report.file)[0]  # regular files only: never read /dev/zero for ever
 
 
 def _in_file_order(diags):
@@ -44,7 +42,7 @@ def check(
     fmt: Format = typer.Option(Format.text, "--format", help="text or json"),
     verbose: bool = typer.Option(False, "--verbose", "-v", help="print the causality of every bond"),
 ) -> None:
-    """Check model files: structure, laws and causality (SCAP). Exit 1 on model errors."""
+    """Check model files: structure, laws and causality (SCAP). Exit 1 on model errors, 2 when there is nothing to check."""
     reports = api.check(paths, preferred.value)
     for r in reports:  # report in file order, whatever the pass that found a problem
         r.diagnostics = _in_file_order(r.diagnostics)

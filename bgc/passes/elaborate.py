@@ -24,7 +24,7 @@ from pathlib import Path
 
 from ..errors import Diagnostic, Span, error, has_errors
 from ..naming import RESERVED, valid_name
-from ..source import SourceDoc, load_source
+from ..source import SourceDoc, file_problem, load_source, printable
 
 MAX_DEPTH = 16  # instances inside instances
 SECTIONS = ("parameters", "inputs", "elements", "bonds", "signals", "discrete", "controllers", "events")
@@ -89,8 +89,8 @@ def definition_files(path: str | Path) -> list[Path]:
         for raw in uses:
             m = raw.get("model") if isinstance(raw, dict) else None
             if isinstance(m, str) and m not in subs:
-                f = (p.parent / m).resolve()
-                if f.is_file() and f not in out and len(out) < 1000:
+                f = p.parent / m
+                if m.strip() and file_problem(f) is None and (f := f.resolve()) not in out and len(out) < 1000:
                     out.append(f)
                     todo.append(f)
     return out
@@ -288,10 +288,14 @@ class _Elaborator:
                 shown = f"submodel '{m}'"
             else:
                 f = Path(os.path.normpath(Path(doc.file).parent / m))
-                if not f.is_file():
+                problem = file_problem(f) if m else "the name is empty"
+                if problem is not None:
                     close = difflib.get_close_matches(m, list(subs), n=1)
-                    diags.append(error("BGC701", f"instance '{iname}': no submodel '{m}' (neither a definition "
-                                       "under 'submodels:' nor a file next to this one)",
+                    shown_m = printable(m if len(m) <= 60 else m[:57] + "...")
+                    missing = problem in ("No such file or directory", "the name is empty")
+                    diags.append(error("BGC701", f"instance '{iname}': no submodel '{shown_m}' (neither a "
+                                       "definition under 'submodels:' nor a file next to this one"
+                                       + ("" if missing else f": {problem}") + ")",
                                        doc.span(ipath + ("model",)), subject=iname,
                                        suggestion=f"did you mean '{close[0]}'?" if close else None))
                     broken.add(iname)

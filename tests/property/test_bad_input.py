@@ -290,3 +290,39 @@ def test_cli_on_mutated_models_exits_0_or_1(case):
     rc, output = run_cli(text)
     assert rc in (0, 1), output
     assert "Traceback" not in output and "internal error" not in output
+
+
+# ------------------------------------------------------------ file names the system cannot use
+
+ODD_PATHS = st.one_of(
+    st.sampled_from(["", ".", "..", "/", "/dev/zero", "/dev/null", "/proc/self", "models", "a\0b.yaml",
+                     "x" * 256 + ".yaml", "/".join(["d" * 200] * 30), "../" * 100 + "m.yaml", " ", "\t"]),
+    st.builds(lambda n, c: c * n, st.integers(200, 5000), st.sampled_from(["y", "é", "/", ".", "a/"])),
+    st.text(st.characters(blacklist_categories=("Cs",)), max_size=40),
+)
+
+
+def _quoted(path: str) -> str:
+    return yaml.safe_dump(path, default_style='"', width=10**6).strip().removesuffix("...").strip()
+
+
+@SETTINGS
+@given(ODD_PATHS)
+def test_odd_instance_model_paths_are_diagnostics(path):
+    text = (f"bgc: 1\nmodel: odd\ninstances:\n  w: {{model: {_quoted(path)}}}\n"
+            "elements:\n  m: {type: I, mass: 1}\n  s: {type: Se, effort: 1}\nbonds: [s -> m]\n")
+    report = check_report(str(ROOT / "models" / "odd.yaml"), text)
+    assert not report.valid
+
+
+@CLI_SETTINGS
+@given(ODD_PATHS)
+def test_odd_scenario_model_paths_exit_1(path):
+    scenario = Path(_TMP.name) / "odd_scenario.yaml"
+    scenario.write_text(f"bgc: 1\nscenario: odd\nmodel: {_quoted(path)}\ntime: {{end: 0.01}}\n", encoding="utf-8")
+    out, err = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        rc = main(["simulate", str(scenario), "-o", str(Path(_TMP.name) / "odd.h5")])
+    text = out.getvalue() + err.getvalue()
+    assert rc == 1, text
+    assert "internal error" not in text and "error[BGC601]" in text, text
