@@ -13,6 +13,7 @@
 """
 from __future__ import annotations
 
+import math
 from pathlib import Path
 from typing import Annotated, Literal, Union
 
@@ -93,18 +94,53 @@ class Expression(Strict):
 InputSignal = Annotated[Union[Constant, Step, Ramp, Sine, Pulse, Table, Expression], Field(discriminator="type")]
 
 
+# Limits of a run, so that absurd settings are refused with a reason instead of running out of
+# memory or for ever. 10 million output points hold 80 MB per recorded signal.
+MAX_OUTPUT_POINTS = 10_000_000
+MAX_OUTPUT_VALUES = 250_000_000  # points x recorded signals (2 GB of float64)
+MAX_SOLVER_STEPS = 100_000_000   # steps that max_step (or an input's frequency) forces at least
+STEPS_PER_CYCLE = 10             # fewest solver steps that follow one period of a periodic input
+
+
+def grid_points(span: float, dt: float | None, points: int | None, default: int) -> float:
+    """How many output points a grid over `span` seconds has (a float: it may be huge)."""
+    if dt is not None:
+        return math.floor(span / dt + 1e-9) + 2.0  # the end time is appended when dt does not divide the span
+    return float(points or default)
+
+
+def grid_problem(span: float, dt: float | None, points: int | None, default: int) -> str | None:
+    n = grid_points(span, dt, points, default)
+    if n <= MAX_OUTPUT_POINTS:
+        return None
+    how = f"time.dt = {dt:g} s over {span:g} s" if dt is not None else f"time.points = {points}"
+    return (f"{how} asks for {n:.3g} output points, more than the limit of {MAX_OUTPUT_POINTS:,}; "
+            "use a larger dt or fewer points (the solver still takes the steps it needs between them)")
+
+
 class TimeSpec(Strict):
-    start: float = 0.0
-    end: float = Field(gt=0, description="end time [s]")
-    dt: float | None = Field(None, gt=0, description="output sampling interval [s]")
-    points: int | None = Field(None, ge=2, description="number of output points (instead of dt)")
+    start: float = Field(0.0, description="start time [s], finite")
+    end: float = Field(gt=0, description="end time [s], finite")
+    dt: float | None = Field(None, gt=0, description=f"output sampling interval [s]; at most "
+                             f"{MAX_OUTPUT_POINTS:,} points in all")
+    points: int | None = Field(None, ge=2, json_schema_extra={"maximum": MAX_OUTPUT_POINTS},
+                               description="number of output points (instead of dt)")
 
     @model_validator(mode="after")
     def _grid(self):
+        for name in ("start", "end", "dt"):
+            v = getattr(self, name)
+            if v is not None and not math.isfinite(v):
+                raise ValueError(f"time.{name} must be a finite number, got {v}")
         if self.end <= self.start:
             raise ValueError("time.end must be after time.start")
+        if not math.isfinite(self.end - self.start):
+            raise ValueError("time.end - time.start must be a finite number of seconds")
         if self.dt is not None and self.points is not None:
             raise ValueError("give time.dt or time.points, not both")
+        problem = grid_problem(self.end - self.start, self.dt, self.points, 2)
+        if problem:
+            raise ValueError(problem)
         return self
 
 

@@ -22,9 +22,9 @@ import numpy as np
 from scipy import integrate
 
 from . import __version__
-from .errors import ModelError, SimulationError, UsageError, error
+from .errors import Diagnostic, ModelError, Severity, SimulationError, UsageError, error
 from .inputs import InputSignal, make_signal
-from .scenario import ScenarioFile, load_scenario
+from .scenario import ScenarioFile, grid_points, grid_problem, load_scenario
 from .source import file_problem, printable
 
 METHODS = {"RK45": integrate.RK45, "DOP853": integrate.DOP853, "Radau": integrate.Radau,
@@ -315,6 +315,7 @@ class Prepared:
     x0: np.ndarray
     t_eval: np.ndarray
     record: list[str] = field(default_factory=list)
+    warnings: list = field(default_factory=list)  # Diagnostics (e.g. an output grid that aliases an input)
 
 
 def parse_overrides(items) -> dict[str, float]:
@@ -373,6 +374,9 @@ def prepare(scenario_path: str | Path, overrides: dict | None = None, t_end: flo
         raise UsageError(f"--t-end must be a finite number of seconds, got {end}")
     if end <= tspec.start:
         raise UsageError(f"--t-end {end} must be after the start time {tspec.start}")
+    problem = grid_problem(end - tspec.start, tspec.dt, tspec.points, DEFAULT_POINTS)
+    if problem:  # the scenario's own grid was checked when it was read: only --t-end gets here
+        raise UsageError(f"--t-end {end:g}: {problem}")
     sigs = []
     for k in sc.inputs:
         if k not in mod.INPUTS:
@@ -393,12 +397,60 @@ def prepare(scenario_path: str | Path, overrides: dict | None = None, t_end: flo
     from .results_select import expand_record
     record, d = expand_record(sc.record, mod, doc)
     diags += d
+    limits, warns = run_limits(sc, end, len(record) + len(mod.STATES), doc)
+    diags += limits
     if diags:
         raise ModelError(diags)
     return Prepared(sc, scenario_path, model_path, mod, model_sha,
                     hashlib.sha256(scenario_path.read_bytes()).hexdigest(),
                     tuple(values[p] for p in mod.PARAMETERS), sigs, x0,
-                    output_grid(tspec.start, end, tspec.dt, tspec.points), record)
+                    output_grid(tspec.start, end, tspec.dt, tspec.points), record, warns)
+
+
+def run_limits(sc: ScenarioFile, end: float, n_signals: int, doc=None):
+    """(errors, warnings) for settings no run can honour within the limits of bgc.scenario.
+
+    Errors: more output values than MAX_OUTPUT_VALUES, a max_step or a periodic input
+    that forces more than MAX_SOLVER_STEPS steps. Warnings: an output grid too coarse
+    to show a periodic input (fewer than two samples per period: it aliases).
+    """
+    from .scenario import MAX_OUTPUT_VALUES, MAX_SOLVER_STEPS, STEPS_PER_CYCLE, Pulse, Sine
+    span = end - sc.time.start
+    at = (lambda path: doc.span(path)) if doc is not None else (lambda path: None)
+    errors, warns = [], []
+    points = grid_points(span, sc.time.dt, sc.time.points, DEFAULT_POINTS)
+    if points * max(1, n_signals) > MAX_OUTPUT_VALUES:
+        errors.append(error("BGC601", f"the results would hold {points:.3g} points x {n_signals} signals, more than "
+                            f"{MAX_OUTPUT_VALUES:,} values ({MAX_OUTPUT_VALUES * 8 / 1e9:g} GB); use fewer points "
+                            "or record fewer signals", at(("time",))))
+    ms = sc.solver.max_step
+    if ms is not None and math.isfinite(ms) and span / ms > MAX_SOLVER_STEPS:
+        errors.append(error("BGC601", f"solver.max_step = {ms:g} s forces at least {span / ms:.3g} steps over "
+                            f"{span:g} s, more than {MAX_SOLVER_STEPS:,}; use a larger max_step",
+                            at(("solver", "max_step"))))
+    dt_out = sc.time.dt if sc.time.dt is not None else span / (points - 1)
+    for name, spec in sc.inputs.items():
+        if isinstance(spec, Sine):
+            period, what = (1.0 / abs(spec.frequency) if spec.frequency else math.inf), \
+                f"sine of {abs(spec.frequency):g} Hz"
+        elif isinstance(spec, Pulse) and spec.period:
+            period, what = spec.period, f"pulse train of period {spec.period:g} s"
+        else:
+            continue
+        if not math.isfinite(period):
+            continue
+        if span / period * STEPS_PER_CYCLE > MAX_SOLVER_STEPS:
+            errors.append(error("BGC601", f"input '{name}': a {what} has {span / period:.3g} periods over {span:g} s; "
+                                f"following it takes at least {STEPS_PER_CYCLE} solver steps per period, more than "
+                                f"{MAX_SOLVER_STEPS:,} in all; shorten the run or lower the frequency",
+                                at(("inputs", name))))
+        elif dt_out > period / 2:
+            warns.append(Diagnostic("BGC601", Severity.WARNING,
+                                    f"input '{name}': the output grid (every {dt_out:.3g} s) is too coarse to show a "
+                                    f"{what}: it needs a sample at least every {period / 2:.3g} s (two per period), "
+                                    "so the recorded signals alias; the solver still follows the input",
+                                    at(("inputs", name))))
+    return errors, warns
 
 
 def make_functions(mod, params, inputs, audit: bool, hybrid: Hybrid | None = None):

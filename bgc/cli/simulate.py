@@ -21,6 +21,10 @@ def simulate(
     """Simulate a scenario and write HDF5 results (outputs/<scenario>.h5 by default)."""
     from .. import simulate as sim
     prep = sim.prepare(scenario, sim.parse_overrides(set_), t_end)
+    if prep.warnings:
+        from ..source import read_text_file
+        from .render import print_diagnostics
+        print_diagnostics(prep.warnings, read_text_file(scenario)[0], stream=sys.stderr)
     show = not quiet and sys.stderr.isatty()
     progress_cb, bar = None, None
     if show:
