@@ -121,6 +121,7 @@ CODES: dict[str, str] = {
     "BGC003": "duplicate key in a YAML mapping",
     "BGC101": "schema violation (missing, unknown or wrong-typed field)",
     "BGC102": "unsupported format version",
+    "BGC103": "LaTeX symbol outside the safe subset",
     "BGC201": "unknown element type",
     "BGC202": "duplicate name",
     "BGC203": "bond refers to a missing element",

@@ -78,3 +78,83 @@ def instance_latex(tex: str, path: str) -> str:
     """A symbol of an instance: its own LaTeX with the instance path as a superscript."""
     escaped = path.replace("_", "\\_")
     return "{" + tex + "}^{(\\mathrm{" + escaped + "})}"
+
+
+# ------------------------------------------------------------ LaTeX symbols written in model files
+
+# A parameter's `latex:` symbol is copied into LaTeX and Markdown exports, so it may hold
+# only what typesets a symbol: no command that reads files, runs programs, defines macros
+# or leaves math mode. Everything outside this subset is refused (latex_problem).
+LATEX_GREEK = GREEK | {"varepsilon", "vartheta", "varpi", "varrho", "varsigma", "varphi", "Upsilon"}
+LATEX_ACCENTS = frozenset({"hat", "bar", "tilde", "dot", "ddot", "vec", "widehat", "widetilde", "overline"})
+LATEX_FONTS = frozenset({"mathrm", "mathit", "mathbf", "mathcal", "mathsf", "mathtt", "boldsymbol",
+                         "operatorname"})
+LATEX_SYMBOLS = frozenset({"circ", "prime", "ast", "star", "infty", "partial", "nabla", "ell", "hbar", "cdot",
+                           "times", "pm", "mp", "dagger", "ddagger"})
+LATEX_COMMANDS = LATEX_GREEK | LATEX_ACCENTS | LATEX_FONTS | LATEX_SYMBOLS
+LATEX_SPACES = frozenset(",;!")             # \, \; \! (thin, thick, negative space)
+LATEX_CHARS = frozenset("_^{}'()[]|,.+-/*= ")  # besides ASCII letters and digits
+MAX_LATEX_LENGTH = 200
+MAX_LATEX_DEPTH = 10                          # braces inside each other
+
+
+def latex_problem(tex: str) -> tuple[int, int, str] | None:
+    """(start, end, reason) of the first part of `tex` outside the safe LaTeX subset, or None.
+
+    Accepted: ASCII letters and digits, `_ ^ { } ' ( ) [ ] | , . + - / * =` and spaces,
+    balanced braces, and the commands of LATEX_COMMANDS (Greek letters, accents, math
+    fonts, a few symbols) and the spaces `\\,` `\\;` `\\!`. `^^` (TeX's way of writing any
+    character, a backslash included) is refused, and so is a `_` or `^` with nothing to
+    act on.
+    """
+    if len(tex) > MAX_LATEX_LENGTH:
+        return MAX_LATEX_LENGTH, len(tex), f"is longer than {MAX_LATEX_LENGTH} characters"
+    depth, opened = 0, []
+    i, n = 0, len(tex)
+    while i < n:
+        c = tex[i]
+        if c == "\\":
+            j = i + 1
+            while j < n and tex[j].isascii() and tex[j].isalpha():
+                j += 1
+            name = tex[i + 1:j]
+            if not name:
+                if j < n and tex[j] in LATEX_SPACES:
+                    i = j + 1
+                    continue
+                shown = tex[i:i + 2]
+                return i, i + 2, f"'{shown}' is not allowed in a symbol"
+            if name not in LATEX_COMMANDS:
+                return i, j, (f"the command '\\{name}' is not allowed in a symbol (only Greek letters, accents such "
+                              "as \\hat, fonts such as \\mathrm and a few symbols such as \\circ)")
+            i = j
+            continue
+        if c in "_^":
+            if tex[i + 1:i + 2] == c and c == "^":
+                return i, i + 2, "'^^' (a character code) is not allowed in a symbol"
+            nxt = tex[i + 1:i + 2]
+            if not nxt or not (nxt.isascii() and (nxt.isalnum() or nxt in "{\\'")):
+                return i, i + 1, f"'{c}' needs a letter, digit or {{...}} after it"
+        elif c == "{":
+            depth += 1
+            opened.append(i)
+            if depth > MAX_LATEX_DEPTH:
+                return i, i + 1, f"braces are nested more than {MAX_LATEX_DEPTH} deep"
+        elif c == "}":
+            if depth == 0:
+                return i, i + 1, "this '}' closes no '{'"
+            depth -= 1
+            opened.pop()
+        elif not (c.isascii() and c.isalnum()) and c not in LATEX_CHARS:
+            what = {"$": "'$' (it would leave math mode)", "%": "'%' (a comment in LaTeX)",
+                    "#": "'#' (a macro parameter)", "&": "'&' (an alignment tab)"}.get(c)
+            if what is None:
+                what = f"the character {c!r}" + (" (write Greek letters as \\alpha, \\mu, …)" if not c.isascii()
+                                                 else "")
+            return i, i + 1, f"{what} is not allowed in a symbol"
+        i += 1
+    if opened:
+        return opened[-1], opened[-1] + 1, "this '{' is never closed"
+    if not tex.strip():
+        return 0, max(1, n), "the symbol is empty"
+    return None

@@ -15,6 +15,7 @@ from pydantic import BaseModel, ConfigDict, Field, PrivateAttr, ValidationError,
 from .elements import REGISTRY
 from .elements.signals import SIGNAL_KINDS
 from .errors import Diagnostic, error
+from .naming import latex_problem
 from .source import SourceDoc, one_line
 
 FORMAT_VERSION = 1
@@ -40,7 +41,9 @@ class ParameterSpec(Strict):
     unit: str | None = None
     description: str | None = None
     source: str | None = Field(None, description="where the value comes from (book equation, paper, datasheet)")
-    latex: str | None = Field(None, description="LaTeX symbol for equation export, e.g. 'm_{u}'")
+    latex: str | None = Field(None, description="LaTeX symbol for equation export, e.g. 'm_{u}'; a safe subset "
+                              "only (letters, digits, _ ^ { } ', Greek letters, accents, \\mathrm and friends: "
+                              "see docs/language.md)")
 
     _value_not_bool = field_validator("value", mode="before")(classmethod(lambda cls, v: _no_bool(v)))
 
@@ -408,6 +411,15 @@ class _Checker:
             except ValidationError as exc:
                 self.pydantic(exc, path, ParameterSpec, f"parameter '{name}'", subject=name)
                 self.broken.add(name)
+                continue
+            tex = out[name].latex
+            problem = latex_problem(tex) if tex is not None else None
+            if problem is not None:  # the symbol goes into LaTeX and Markdown files verbatim
+                start, end, why = problem
+                span = self.doc.sub_span(path + ("latex",), start, end)
+                self.diags.append(error("BGC103", f"parameter '{name}': latex symbol: {why}", span, subject=name,
+                                        suggestion="write a symbol such as 'm_{u}', '\\hat{k}' or "
+                                        "'\\mathrm{C}_{d}'"))
         return out
 
     def inputs(self, raw: dict) -> dict:

@@ -105,7 +105,7 @@ def test_every_file_declares_its_expectations():
 
 def test_the_error_classes_are_all_covered():
     codes = {c for p in CASES for _, _, c in expectations(p)}
-    wanted = {"BGC002", "BGC003", "BGC101", "BGC102", "BGC201", "BGC202", "BGC203", "BGC204", "BGC205",
+    wanted = {"BGC002", "BGC003", "BGC101", "BGC102", "BGC103", "BGC201", "BGC202", "BGC203", "BGC204", "BGC205",
               "BGC206", "BGC207", "BGC208", "BGC209", "BGC210", "BGC211", "BGC302", "BGC303", "BGC304",
               "BGC306", "BGC401"}
     assert wanted <= codes, sorted(wanted - codes)
