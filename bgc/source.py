@@ -340,6 +340,11 @@ def parse_source(file: str, text: str) -> tuple[SourceDoc | None, list[Diagnosti
     except Exception as exc:  # noqa: BLE001 - a YAML library bug must not become a crash
         return None, [error("BGC002", f"malformed YAML: {type(exc).__name__}: {_one_line(exc)}", Span(file))]
 
+    if root is not None:
+        stop = _alias_expansion_problem(file, root)
+        if stop is not None:  # refused before a single value is built: the work is linear in the text
+            return None, [stop]
+
     diags: list[Diagnostic] = []
     spans: dict = {}
     extents: dict = {}
@@ -471,6 +476,64 @@ def parse_source(file: str, text: str) -> tuple[SourceDoc | None, list[Diagnosti
         return None, one_line(diags + [error("BGC002", "malformed YAML: the document is nested too deeply",
                                              Span(file))])
     return SourceDoc(file, text, data, spans, extents, frozenset(flagged)), one_line(diags)
+
+
+@dataclass
+class Expansion:
+    """What aliases do to a composed document (see alias_expansion)."""
+    copied: int = 0          # values copied by aliases (outermost uses), up to just past the limit
+    visits: int = 0          # nodes the count looked at: the work done, linear in the text
+    culprit: object = None   # the aliased node whose use went past MAX_ALIAS_EXPANSION
+
+
+def alias_expansion(root, limit: int | None = None) -> Expansion:
+    """Count the values aliases copy into the document, stopping past `limit`.
+
+    The composed node graph shares each anchored node among its aliases, so sizes are
+    counted once per distinct node (memoised): the walk visits each node of the text
+    once at most, however large the expansion; an alias bomb is measured, not expanded.
+    Cycles and nesting beyond MAX_NESTING end the count; the conversion reports them.
+    """
+    limit = MAX_ALIAS_EXPANSION if limit is None else limit
+    out = Expansion()
+    sizes: dict[int, int] = {}   # id(node) -> values in its expansion
+    active: set[int] = set()
+    stack = [(root, 0, False)]
+
+    def children(node):
+        return [v for pair in node.value for v in pair] if isinstance(node, yaml.MappingNode) else node.value
+
+    while stack:                 # iterative post-order walk: no recursion limit to hit
+        node, depth, done = stack.pop()
+        nid = id(node)
+        if done:
+            active.discard(nid)
+            sizes[nid] = 1 + sum(sizes.get(id(c), 0) for c in children(node))
+            continue
+        out.visits += 1
+        if nid in sizes:         # a second use of a node: an alias
+            out.copied += sizes[nid]
+            if out.copied > limit:
+                out.culprit = node
+                return out
+            continue
+        if nid in active or depth > MAX_NESTING:
+            return out
+        if isinstance(node, yaml.ScalarNode):
+            sizes[nid] = 1
+            continue
+        active.add(nid)
+        stack.append((node, depth, True))
+        stack.extend((c, depth + 1, False) for c in reversed(children(node)))
+    return out
+
+
+def _alias_expansion_problem(file: str, root) -> Diagnostic | None:
+    culprit = alias_expansion(root).culprit
+    if culprit is None:
+        return None
+    return error("BGC002", f"malformed YAML: aliases of the node anchored here expand the document to more "
+                 f"than {MAX_ALIAS_EXPANSION} values", _mark_span(file, culprit))
 
 
 def _short_tag(tag: str) -> str:

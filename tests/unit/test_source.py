@@ -1,10 +1,11 @@
 """YAML source layer: duplicate keys, spans, offsets inside scalars, hostile YAML."""
 from __future__ import annotations
 
-import time
 
 import pytest
+import yaml
 
+from bgc import source
 from bgc.errors import Span
 from bgc.source import (MAX_ALIAS_EXPANSION, MAX_NESTING, code_frame, load_source, offset_span, parse_source,
                         scalar_positions)
@@ -195,14 +196,42 @@ def test_recursive_alias_is_refused():
     assert doc is None and "alias" in only(diags).message
 
 
-def test_alias_bomb_is_refused_quickly():
-    lines = ["a0: &a0 [x, x, x, x, x, x, x, x, x]"]
-    for i in range(1, 10):
-        lines.append(f"a{i}: &a{i} [" + ", ".join([f"*a{i - 1}"] * 9) + "]")
-    t0 = time.perf_counter()
-    doc, diags = parse("\n".join(lines) + "\n")
-    assert time.perf_counter() - t0 < 2.0
+def _bomb(levels: int, width: int = 9) -> str:
+    lines = ["a0: &a0 [" + ", ".join(["x"] * width) + "]"]
+    for i in range(1, levels + 1):
+        lines.append(f"a{i}: &a{i} [" + ", ".join([f"*a{i - 1}"] * width) + "]")
+    return "\n".join(lines) + "\n"
+
+
+@pytest.mark.parametrize("levels", [9, 40])
+def test_alias_bomb_is_refused_without_being_expanded(levels, monkeypatch):
+    """Bounded work, not time: the count visits each node of the text once, and no value is built."""
+    built = []
+    real = source._Scalars.construct_object
+    monkeypatch.setattr(source._Scalars, "construct_object", lambda self, node, *a: built.append(node) or
+                        real(self, node, *a))
+    text = _bomb(levels)
+    doc, diags = parse(text)
     assert doc is None and f"more than {MAX_ALIAS_EXPANSION}" in only(diags).message
+    assert built == []
+    nodes_in_text = 1 + 2 * (levels + 1) + 9 * (levels + 1)  # root, keys and anchored lists, their items
+    exp = source.alias_expansion(yaml.compose(text))
+    assert exp.culprit is not None and exp.copied > MAX_ALIAS_EXPANSION
+    assert exp.visits <= nodes_in_text  # 9**40 values are counted in a few hundred visits
+
+
+def test_alias_expansion_counts_exactly_the_copied_values():
+    exp = source.alias_expansion(yaml.compose("a: &d {unit: m, k: [1, 2]}\nb: *d\nc: [*d, *d]\n"))
+    # {unit: m, k: [1, 2]} is 1 mapping + 2 keys + 1 value + 1 list + 2 items = 7 values, copied 3 times
+    assert exp.copied == 21 and exp.culprit is None
+    exp = source.alias_expansion(yaml.compose(_bomb(3)), limit=90)
+    assert exp.culprit is not None  # a1 copies 9 x 10 = 90, a2 then 9 x 91 more
+
+
+def test_an_expansion_just_under_the_limit_is_accepted(monkeypatch):
+    monkeypatch.setattr(source, "MAX_ALIAS_EXPANSION", 10_000)
+    doc, diags = parse(_bomb(3))  # copies 9*10 + 9*91 + 9*820 = 8199 values
+    assert diags == [] and len(doc.data["a3"]) == 9 and doc.data["a3"][0][0][0] == ["x"] * 9
 
 
 def test_ordinary_aliases_still_work():
