@@ -40,6 +40,14 @@ MAX_INT_BITS = 4096       # exact integers and rationals (numerator and denomina
 MAX_EXPONENT = 1000       # |n| in x**n when x is symbolic and n a constant
 BIG_EXACT_BITS = 256      # exact numbers beyond this go to functions and roots as floats
 
+# What sympy raises when the text asks for something it refuses: arithmetic beyond its
+# limits (OverflowError "too many digits in integer" from a float power of a huge exact
+# number), comparisons of non-real or NaN values (TypeError), arguments a function does
+# not take (ValueError), cases it does not implement. Other exceptions (AttributeError,
+# KeyError, NameError, AssertionError, ...) are bugs of bgc's and reach the user as
+# internal errors that name themselves.
+USER_INPUT_ERRORS = (ArithmeticError, TypeError, ValueError, NotImplementedError, MemoryError)
+
 
 def _if(c, a, b):
     return sp.Piecewise((a, c), (b, True))
@@ -159,6 +167,11 @@ def _inexact(x):
     if isinstance(x, sp.Rational) and _bits(x) > BIG_EXACT_BITS:
         return sp.Float(x, 30)
     return x
+
+
+def _power(base, ex):
+    """base**ex, once check_power has bounded its size (one place, so tests can watch it)."""
+    return base ** ex
 
 
 def _short(src: str, limit: int = 60) -> str:
@@ -447,7 +460,7 @@ class _Builder:
             self.check_power(base, ex, node)
             if not ex.is_Integer:  # a root of a huge exact number: sympy would hunt for perfect powers
                 base = _inexact(base)
-            return self.exact(base ** ex, node), False
+            return self.exact(_power(base, ex), node), False
         if isinstance(node, ast.UnaryOp):
             if isinstance(node.op, ast.Not):
                 return sp.Not(self.condition(node.operand, d + 1)), True
@@ -520,8 +533,8 @@ class _Builder:
         args = [_inexact(a) for a in args]
         try:
             return fn(*args), False
-        except (TypeError, ValueError, ArithmeticError, AttributeError) as exc:
-            raise _Reject("BGC301", f"{fname}() cannot take these arguments ({exc})", node)
+        except USER_INPUT_ERRORS as exc:
+            raise _Reject("BGC301", f"{fname}() cannot take these arguments ({_short(str(exc), 120)})", node)
 
     def name(self, parts: tuple[str, ...], node):
         if len(parts) == 1 and parts[0] in CONSTANTS:
@@ -627,8 +640,9 @@ def _parse(text, ns: Namespace, span: Span | None, raw: str | None,
         builder.errors.append(r)
     except RecursionError:
         builder.errors.append(_Reject("BGC302", "expression is nested too deeply", None))
-    except Exception as exc:  # noqa: BLE001 - sympy refusing a construct is the user's problem, not a crash
-        builder.errors.append(_Reject("BGC301", f"invalid expression ({type(exc).__name__}: {exc})", None))
+    except USER_INPUT_ERRORS as exc:  # sympy refusing what the text asks for; anything else is a bug of bgc's
+        builder.errors.append(_Reject("BGC301", f"invalid expression ({type(exc).__name__}: {_short(str(exc), 120)})",
+                                      None))
     if builder.errors:
         seen, out = set(), []
         for r in builder.errors:
@@ -639,11 +653,8 @@ def _parse(text, ns: Namespace, span: Span | None, raw: str | None,
                 out.append(d)
         out.sort(key=lambda x: (x.span.line, x.span.column) if x.span else (0, 0))
         return None, out
-    try:
-        undefined = result.has(sp.zoo, sp.nan, sp.oo, -sp.oo)
-        complex_ = not undefined and result.has(sp.I)
-    except Exception:  # noqa: BLE001
-        undefined, complex_ = False, False
+    undefined = result.has(sp.zoo, sp.nan, sp.oo, -sp.oo)
+    complex_ = not undefined and result.has(sp.I)
     if undefined:
         return None, [error("BGC301", f"expression '{shown}' has no finite value (division by zero?)", span,
                             subject=subject)]

@@ -2,13 +2,13 @@
 positions of diagnostics, and guards against expressions that would never finish."""
 from __future__ import annotations
 
-import time
+import sys
 
 import pytest
 import sympy as sp
 
 from bgc.errors import Span
-from bgc.expr import (CONSTANTS, FUNCTIONS, MAX_DEPTH, MAX_EXPONENT, MAX_LENGTH, DictNamespace, Namespace,
+from bgc.expr import (BIG_EXACT_BITS, CONSTANTS, FUNCTIONS, MAX_DEPTH, MAX_INT_BITS, MAX_EXPONENT, MAX_LENGTH, DictNamespace, Namespace,
                       Unresolved, parse_expression)
 
 x, y, k = (sp.Symbol(n, real=True) for n in ("x", "y", "k"))
@@ -176,17 +176,67 @@ def test_dunder_check_comes_first_and_reports_every_dunder():
 
 
 def test_nothing_is_evaluated(monkeypatch):
+    """Calls are recorded, not only refused: parse_expression turns what sympy raises into
+    diagnostics, so a refusing stand-in alone could be swallowed and the test stay green."""
     import builtins
     import sympy.parsing.sympy_parser as parser
 
-    def refuse(*a, **k):
-        raise AssertionError("evaluated")
-    for text in ("__import__('os').system('echo hi')", "x + 1", "if_(x > 0, sin(x), log(y))"):
+    calls = []
+
+    def recorder(name):
+        def record(*a, **k):
+            calls.append((name, a[:1]))
+            raise AssertionError(f"{name} was called")
+        return record
+    real_eval, real_exec = builtins.eval, builtins.exec
+    for text, valid in (("__import__('os').system('echo hi')", False), ("x + 1", True),
+                        ("if_(x > 0, sin(x), log(y))", True), ("2**100 + sqrt(2**2000 + 1)", True)):
         with monkeypatch.context() as m:
-            m.setattr(builtins, "eval", refuse)
-            m.setattr(sp, "sympify", refuse)
-            m.setattr(parser, "parse_expr", refuse)
-            parse_expression(text, NS)
+            m.setattr(builtins, "eval", recorder("eval"))
+            m.setattr(builtins, "exec", recorder("exec"))
+            m.setattr(sp, "sympify", recorder("sympify"))
+            m.setattr(parser, "parse_expr", recorder("parse_expr"))
+            expr, diags = parse_expression(text, NS)
+        assert builtins.eval is real_eval and builtins.exec is real_exec
+        assert calls == [], (text, calls)
+        assert (expr is not None) == valid, diags
+
+
+def test_the_recorder_sees_a_sympify_inside_the_builder(monkeypatch):
+    """The check above can fail: a sympify slipped into the builder is recorded."""
+    import bgc.expr as expr_module
+    calls = []
+    monkeypatch.setattr(sp, "sympify", lambda *a, **k: calls.append(a) or (_ for _ in ()).throw(
+        AssertionError("sympify was called")))
+    real = expr_module._Builder.number
+
+    def sneaky(self, node, d):
+        sp.sympify("1")
+        return real(self, node, d)
+    monkeypatch.setattr(expr_module._Builder, "number", sneaky)
+    with pytest.raises(AssertionError):  # a bug of bgc's is not turned into a diagnostic
+        parse_expression("x + 1", NS)
+    assert calls == [("1",)]
+
+
+def test_bugs_of_bgc_are_not_reported_as_invalid_expressions(monkeypatch):
+    import bgc.expr as expr_module
+
+    def broken(self, node, d):
+        raise AttributeError("'NoneType' object has no attribute 'args'")
+    monkeypatch.setattr(expr_module._Builder, "build", broken)
+    with pytest.raises(AttributeError):
+        parse_expression("x + 1", NS)
+
+
+@pytest.mark.parametrize("text, words", [
+    ("atan2(10**4000 ** 1e308, 1)", "OverflowError"),  # sympy: too many digits in integer
+    ("sqrt(-1) > 0", "cannot compare"),
+])
+def test_what_sympy_refuses_in_user_text_is_a_diagnostic(text, words):
+    expr, diags = parse_expression(text, NS)
+    assert expr is None and diags and diags[0].code in ("BGC301", "BGC302")
+    assert any(words in d.message for d in diags), [d.message for d in diags]
 
 
 # ------------------------------------------------------------ names, functions, arity
@@ -315,11 +365,74 @@ def test_empty_expression():
     "10**10**10", "3**3**3**3", "2**5000", "(1/3)**5000", "9**9**9", "(-7)**100000",
     "x**100000", "(x + 1)**10**6", "x**-5000", "(x + 1)**(10**10)", "10**(10**10) * x",
 ])
-def test_huge_powers_are_refused_at_once(text):
-    t0 = time.perf_counter()
-    d = one(text)
-    assert time.perf_counter() - t0 < 1.0
+def calls_made(fn, *args):
+    """(result, number of Python and C function calls made by fn(*args)): a measure of work
+    that does not depend on the machine or its load (sympy's cache is cleared first)."""
+    from sympy.core.cache import clear_cache
+    clear_cache()
+    count = 0
+
+    def profile(frame, event, arg):
+        nonlocal count
+        if event in ("call", "c_call"):
+            count += 1
+    sys.setprofile(profile)
+    try:
+        result = fn(*args)
+    finally:
+        sys.setprofile(None)
+    return result, count
+
+
+def within_limits(base, ex) -> bool:
+    if ex.is_Integer and base.is_Rational:
+        return abs(int(ex)) * exact_bits(base) <= MAX_INT_BITS or base in (0, 1, -1)
+    if ex.is_Integer and not base.is_Number:
+        return abs(int(ex)) <= MAX_EXPONENT
+    return True
+
+
+@pytest.fixture
+def powers(monkeypatch):
+    """Every power the builder computes, as (base, exponent); one beyond the limits is
+    stopped before it is computed (an AssertionError, which parse_expression lets through)."""
+    import bgc.expr as expr_module
+    seen = []
+    real = expr_module._power
+
+    def watched(base, ex):
+        seen.append((base, ex))
+        assert within_limits(base, ex), f"{base}**{ex} computed"
+        return real(base, ex)
+    monkeypatch.setattr(expr_module, "_power", watched)
+    return seen
+
+
+def exact_bits(n) -> int:
+    return max(int(n.p).bit_length(), int(n.q).bit_length()) if isinstance(n, sp.Rational) else 0
+
+
+# measured: at most 1400 calls each (sympy 1.12-1.13); the bound leaves room for other versions
+HUGE_POWER_CALLS = 20_000
+
+
+@pytest.mark.parametrize("text", [
+    "10**10**10", "3**3**3**3", "2**5000", "(1/3)**5000", "9**9**9", "(-7)**100000",
+    "x**100000", "(x + 1)**10**6", "x**-5000", "(x + 1)**(10**10)", "10**(10**10) * x",
+])
+def test_huge_powers_are_refused_before_they_are_computed(text, powers):
+    (expr, diags), calls = calls_made(parse_expression, text, NS)
+    d, = diags
     assert d.code == "BGC302" and ("too large" in d.message)
+    assert calls < HUGE_POWER_CALLS
+    assert all(within_limits(b, e) for b, e in powers)
+
+
+def test_the_power_watch_can_fail(powers):
+    with pytest.raises(AssertionError):
+        import bgc.expr as expr_module
+        expr_module._power(sp.Integer(10), sp.Integer(10**10))
+    assert powers == [(10, 10**10)]
 
 
 def test_powers_within_limits_are_fine():
@@ -335,26 +448,41 @@ def test_long_input_is_refused():
     assert d.code == "BGC302" and str(MAX_LENGTH) in d.message
 
 
-@pytest.mark.parametrize("text", [
-    "(" * 150 + "x" + ")" * 150,
-    "-" * 3000 + "x",
-    "sin(" * (MAX_DEPTH + 5) + "x" + ")" * (MAX_DEPTH + 5),
-    "x if x > 0 else " * 100 + "x",
-    "(x**" * 80 + "2" + ")" * 80,
+# Calls per character of text: measured at most 25 (a chain of 1500 unary minus signs);
+# the bound keeps the work linear in the length of the text, which MAX_LENGTH bounds.
+CALLS_PER_CHARACTER = 60
+
+
+@pytest.mark.parametrize("text, parses", [
+    ("(" * 150 + "x" + ")" * 150, True),   # redundant parentheses nest nothing
+    ("-" * 1500 + "x", False),
+    ("-" * 3000 + "x", False),
+    ("sin(" * (MAX_DEPTH + 5) + "x" + ")" * (MAX_DEPTH + 5), False),
+    ("x if x > 0 else " * 100 + "x", False),
+    ("(x**" * 80 + "2" + ")" * 80, False),
 ])
-def test_deep_nesting_is_refused_quickly(text):
-    t0 = time.perf_counter()
-    expr, diags = parse_expression(text, NS)
-    assert time.perf_counter() - t0 < 2.0
-    assert expr is None or "(" * 150 in text  # 150 redundant parentheses may parse (they nest nothing)
+def test_deep_nesting_takes_work_linear_in_the_text(text, parses):
+    (expr, diags), calls = calls_made(parse_expression, text, NS)
+    assert (expr is not None) == parses, diags
+    if not parses:
+        assert diags and all(d.code in ("BGC301", "BGC302") for d in diags)
+        assert any("nested" in d.message or "deep" in d.message for d in diags), [d.message for d in diags]
+    assert calls <= CALLS_PER_CHARACTER * len(text), calls
 
 
-def test_many_terms_are_fast():
-    text = " + ".join(f"{i} * x**{i % 7}" for i in range(300))
-    assert len(text) < MAX_LENGTH
-    t0 = time.perf_counter()
-    ok(text)
-    assert time.perf_counter() - t0 < 2.0
+def _terms(n: int) -> str:
+    return " + ".join(f"{i} * x**{i % 7}" for i in range(n))
+
+
+def test_many_terms_take_work_linear_in_their_number():
+    # one flat sympy Add: doubling the terms should about double the work (ratio 2);
+    # quadratic work would give 4. Measured ratio: 1.97.
+    assert len(_terms(300)) < MAX_LENGTH
+    (small, _), w_small = calls_made(parse_expression, _terms(150), NS)
+    (large, _), w_large = calls_made(parse_expression, _terms(300), NS)
+    assert small is not None and large is not None and len(large.args) == 7  # x**0 .. x**6 collected
+    assert w_large / w_small < 2.6, (w_small, w_large)
+    assert w_large < 1_000 * 300  # measured 640 calls per term
 
 
 # ------------------------------------------------------------ where diagnostics point
@@ -419,13 +547,24 @@ def test_long_expressions_are_shortened_in_messages():
     assert len(d.message) < 150 and "…" in d.message
 
 
-def test_roots_and_functions_of_huge_exact_numbers_stay_fast():
-    terms, i = [], 1
-    while len(" + ".join(terms)) < MAX_LENGTH - 30:
-        terms.append(f"sqrt(2**2000 + {i})")
-        i += 1
-    t0 = time.perf_counter()
-    expr = ok(" + ".join(terms))
-    assert time.perf_counter() - t0 < 2.0
+def test_roots_and_functions_of_huge_exact_numbers_are_taken_in_floating_point(monkeypatch):
+    """No function or root sees an exact number beyond BIG_EXACT_BITS (sympy would search for
+    perfect powers and factors), and the work grows linearly with the number of terms."""
+    import bgc.expr as expr_module
+    seen = []
+    for name in ("sqrt", "log", "exp", "sin"):
+        fn, arity = expr_module.FUNCTIONS[name]
+        monkeypatch.setitem(expr_module.FUNCTIONS, name,
+                            ((lambda *a, fn=fn: seen.extend(a) or fn(*a)), arity))
+
+    def text(n):
+        return " + ".join(f"{f}(2**2000 + {i})" for i, f in zip(range(1, n + 1), ["sqrt", "log"] * n))
+    assert len(text(80)) < MAX_LENGTH
+    _, w40 = calls_made(ok, text(40))
+    expr, w80 = calls_made(ok, text(80))
     assert expr.is_Float  # computed in floating point, not by an exact perfect-power search
+    assert seen and all(exact_bits(a) <= BIG_EXACT_BITS for a in seen)
+    assert w80 / w40 < 2.6, (w40, w80)  # linear: measured 2.0
+    root, w = calls_made(ok, "(2**2000 + 1)**(1/3)")
+    assert root.is_Float and w < 20_000
     assert ok("sqrt(8)") == 2 * sp.sqrt(2) and ok("27**(1/3)") == 3  # small numbers stay exact
