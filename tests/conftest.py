@@ -4,17 +4,36 @@ from __future__ import annotations
 import pytest
 
 
-# ----------------------------------------------------------------- golden files
+# ----------------------------------------------------------------- options
 # `python -m pytest tests/golden --update-golden` rewrites the golden files under
-# tests/golden instead of comparing against them. Further command-line options
-# go into this same hook (pytest keeps only one `pytest_addoption` per conftest).
+# tests/golden instead of comparing against them. `--slow` also runs the tests marked
+# `slow` (long validations), which the default run skips so that it stays quick; CI
+# (.ci/run) runs everything. Further command-line options go into this same hook
+# (pytest keeps only one `pytest_addoption` per conftest).
 def pytest_addoption(parser):
     parser.addoption("--update-golden", action="store_true", default=False,
                      help="rewrite the golden files under tests/golden instead of comparing")
+    parser.addoption("--slow", action="store_true", default=False,
+                     help="also run the tests marked slow (skipped by default; CI runs them)")
+
+
+def runs_slow_tests(config) -> bool:
+    """--slow, or a -m expression that asks for slow tests by name (e.g. `-m slow`)."""
+    markexpr = config.getoption("-m", default="") or ""
+    return bool(config.getoption("--slow")) or ("slow" in markexpr and "not slow" not in markexpr)
+
+
+def pytest_collection_modifyitems(config, items):
+    if runs_slow_tests(config):
+        return
+    skip = pytest.mark.skip(reason="slow: run with --slow (CI does)")
+    for item in items:
+        if "slow" in item.keywords:
+            item.add_marker(skip)
 
 
 @pytest.fixture
 def update_golden(request) -> bool:
     """True when the run was started with --update-golden."""
     return bool(request.config.getoption("--update-golden"))
-# ------------------------------------------------------------- end golden files
+# ------------------------------------------------------------- end options

@@ -5,6 +5,7 @@ Every model under models/ that compiles is exported; models that bgc rejects
 """
 from __future__ import annotations
 
+import inspect
 import json
 import os
 import re
@@ -98,10 +99,37 @@ def _symbolic(expr, vals) -> float:
 
 
 # ------------------------------------------------------------ standalone module
+def _shows_repository_source(entry: str, repo: str) -> bool:
+    """True when sys.path `entry` makes the repository's own bgc package importable:
+    the checkout itself, or a folder holding a link to its bgc/ (a virtual environment
+    inside the checkout, with numpy in its site-packages, is not such an entry)."""
+    from pathlib import Path as _P
+    if not entry:
+        return True  # the working directory
+    root, here = _P(repo).resolve(), _P(entry).resolve()
+    return here == root or (here / "bgc").resolve() == root / "bgc"
+
+
+def test_the_isolation_keeps_a_virtual_environment_inside_the_checkout(tmp_path):
+    repo = tmp_path / "clone"
+    (repo / "bgc").mkdir(parents=True)
+    site = repo / ".venv" / "lib" / "python3.11" / "site-packages"
+    (site / "numpy").mkdir(parents=True)
+    linked = tmp_path / "linked"
+    linked.mkdir()
+    (linked / "bgc").symlink_to(repo / "bgc")
+    assert _shows_repository_source(str(repo), str(repo))
+    assert _shows_repository_source(str(repo / "." ), str(repo))
+    assert _shows_repository_source(str(linked), str(repo))
+    assert not _shows_repository_source(str(site), str(repo))
+    assert not _shows_repository_source(str(repo / "tests"), str(repo))
+
+
 def test_generated_module_runs_without_bgc(tmp_path, modules):
     """Each generated module imports and evaluates in an isolated interpreter
     (-I: no PYTHONPATH, no user site, no script folder) where bgc, sympy and
-    scipy cannot be imported and the repository is not on sys.path: numpy only."""
+    scipy cannot be imported and no sys.path entry shows the repository's own bgc
+    source (a virtual environment inside the checkout stays usable): numpy only."""
     cases = {}
     for path in MODEL_FILES:
         if isinstance(_compiled(path), ModelError):
@@ -113,7 +141,7 @@ def test_generated_module_runs_without_bgc(tmp_path, modules):
         cases[path.stem] = {"file": str(f), "t": t, "x": x.tolist(), "u": u.tolist(), "p": p.tolist(),
                             "rhs": mod.rhs(t, x.tolist(), u.tolist(), p.tolist()).tolist()}
     assert cases, "no model under models/ compiles"
-    script = textwrap.dedent("""
+    script = textwrap.dedent(inspect.getsource(_shows_repository_source)) + textwrap.dedent("""
         import importlib.abc, importlib.util, json, os, sys
         from pathlib import Path
 
@@ -131,8 +159,7 @@ def test_generated_module_runs_without_bgc(tmp_path, modules):
             blocked = False
         except ImportError:
             blocked = True
-        repo = Path(sys.argv[1]).resolve()
-        sys.path[:] = [p for p in sys.path if p and not Path(p).resolve().is_relative_to(repo)]
+        sys.path[:] = [p for p in sys.path if not _shows_repository_source(p, sys.argv[1])]
         cases = json.load(sys.stdin)
         out = {}
         for stem, c in cases.items():
