@@ -6,7 +6,7 @@
     parameters: {ks: 20000}
     inputs:
       v_road: {type: pulse, amplitude: 0.5, start: 0.5, width: 0.02}
-    initial: {body.p: 0}
+    initial: {body.p: 0, spring.q: "-ms*g/ks", wheel.p: steady}
     time: {end: 3, dt: 0.001}
     solver: {method: Radau, rtol: 1e-8, atol: 1e-10}
     record: [states, flows, energies]
@@ -17,7 +17,7 @@ import math
 from pathlib import Path
 from typing import Annotated, Literal, Union
 
-from pydantic import Field, ValidationError, model_validator
+from pydantic import Field, ValidationError, field_validator, model_validator
 
 from .errors import Diagnostic, error
 from .schema import Strict, _map_errors, schema_text  # noqa: F401
@@ -167,7 +167,11 @@ class ScenarioFile(Strict):
     parameters: dict[str, float] = Field(default_factory=dict, description="parameter overrides")
     inputs: dict[str, Union[float, str, InputSignal]] = Field(
         default_factory=dict, description="a number (constant), an expression string, or a signal mapping")
-    initial: dict[str, float] = Field(default_factory=dict, description="initial state by name; default 0")
+    initial: Union[Literal["steady"], dict[str, Union[float, str]]] = Field(
+        default_factory=dict,
+        description="initial state by name: a number, an expression of parameters and of other initial values "
+                    "(safe parser), or 'steady' (solve for a vanishing rate); 'steady' for the whole mapping "
+                    "solves every state. States not listed keep the model's value (default 0)")
     time: TimeSpec
     solver: SolverSpec = Field(default_factory=SolverSpec)
     record: list[Union[Record, str]] = Field(
@@ -177,6 +181,17 @@ class ScenarioFile(Strict):
                     "signals, all) "
                     "or variable names such as body.f, b3.e")
     output: str | None = Field(None, description="results file (relative to the working directory)")
+
+    @field_validator("initial", mode="before")
+    @classmethod
+    def _initial_shape(cls, v):
+        if v is None:
+            return {}
+        if not isinstance(v, dict) and v != "steady":
+            shown = f"'{v}'" if isinstance(v, str) else type(v).__name__
+            raise ValueError(f"'initial' must be a mapping of state: value (a number, an expression or "
+                             f"'steady'), or the word 'steady' for every state; got {shown}")
+        return v
 
 
 def scenario_json_schema() -> dict:

@@ -388,12 +388,24 @@ def prepare(scenario_path: str | Path, overrides: dict | None = None, t_end: flo
         diags += d
         if sig is not None:
             sigs.append(sig)
-    x0 = np.array(mod.INITIAL, dtype=float) if len(mod.STATES) else np.zeros(0)
-    for k, v in sc.initial.items():
-        if k not in mod.STATES:
-            unknown("state", k, mod.STATES, ("initial", k))
-        else:
-            x0[mod.STATES.index(k)] = float(v)
+    from .initial_values import STEADY, initial_state, solve_steady, steady_states
+    if isinstance(sc.initial, dict):
+        for k, v in sc.initial.items():
+            if k not in mod.STATES:
+                unknown("state", k, mod.STATES, ("initial", k))
+            elif isinstance(v, str) and v.strip().lower() == STEADY and v != STEADY:
+                diags.append(error("BGC601", f"initial value of '{k}': write 'steady' in lower case",
+                                   doc.span(("initial", k)) if doc else None))
+    at = (lambda path: doc.span(path)) if doc is not None else (lambda path: None)
+    x0, d = initial_state(mod, sc.initial, values, at)
+    diags += d
+    marked = steady_states(sc.initial, mod.STATES)
+    if marked and not diags:
+        t0 = float(tspec.start)
+        u0 = [s.scalar(t0) for s in sigs] + list(getattr(mod, "DISCRETE_INITIAL", ()))
+        x0, why = solve_steady(mod, x0, marked, t0, u0, tuple(values[p] for p in mod.PARAMETERS))
+        if why:
+            diags.append(error("BGC601", f"steady initial state of {', '.join(marked)}: {why}", at(("initial",))))
     from .results_select import expand_record
     record, d = expand_record(sc.record, mod, doc)
     diags += d
