@@ -18,7 +18,7 @@ from .passes.elaborate import elaborate
 from .passes.equations import derive_equations
 from .passes.reduce import reduce_equations
 from .schema import validate_model
-from .source import SourceDoc, load_source, read_text_file
+from .source import SourceDoc, file_problem, load_source, read_text_file
 
 
 @dataclass
@@ -250,8 +250,8 @@ def check(paths, preferred: str = "integral") -> list[CheckReport]:
 
 def compile_model(path: str | Path, text: str | None = None) -> StateEquations:
     """Model file → StateEquations, or ModelError with every diagnostic."""
-    if text is None and not Path(path).exists():
-        raise UsageError(f"no such file: {path}")
+    if text is None and file_problem(path) == "No such file or directory":
+        raise UsageError(f"no such file: {path}")  # other problems are located errors of load_source
     report = check_model(path, text=text)
     if not report.valid or report.equations is None:
         raise ModelError(report.diagnostics, report.doc)

@@ -10,6 +10,8 @@ from functools import lru_cache
 
 import sympy as sp
 
+from .source import printable
+
 IDENT = re.compile(r"^[A-Za-z][A-Za-z0-9_]*$")
 # names that generated code or the expression language use themselves
 RESERVED = frozenset({"t", "pi", "e", "f", "p", "q", "in", "out", "x", "u", "np", "numpy", "math"})
@@ -123,7 +125,7 @@ def latex_problem(tex: str) -> tuple[int, int, str] | None:
                     i = j + 1
                     continue
                 shown = tex[i:i + 2]
-                return i, i + 2, f"'{shown}' is not allowed in a symbol"
+                return i, min(i + 2, n), f"'{printable(shown)}' is not allowed in a symbol"
             if name not in LATEX_COMMANDS:
                 return i, j, (f"the command '\\{name}' is not allowed in a symbol (only Greek letters, accents such "
                               "as \\hat, fonts such as \\mathrm and a few symbols such as \\circ)")

@@ -326,3 +326,29 @@ def test_odd_scenario_model_paths_exit_1(path):
     text = out.getvalue() + err.getvalue()
     assert rc == 1, text
     assert "internal error" not in text and "error[BGC601]" in text, text
+
+
+# ------------------------------------------------------------ latex symbols
+
+LATEX_PIECES = st.sampled_from(["\\", "\\input", "\\write18", "\\alpha", "\\mathrm", "\\hat", "{", "}", "^", "^^",
+                                "_", "$", "%", "#", "&", "'", "m", "k", "1", " ", "\\,", "\\\\", "μ", "\n", "5c"])
+
+
+@SETTINGS
+@given(st.lists(LATEX_PIECES, max_size=12).map("".join))
+def test_latex_symbols_are_accepted_only_inside_the_subset(tex):
+    import re as _re
+
+    from bgc.naming import LATEX_COMMANDS, latex_problem
+    problem = latex_problem(tex)
+    if problem is None:
+        assert "^^" not in tex and not any(c in tex for c in "$%#&\n") and tex.isascii()
+        assert set(_re.findall(r"\\([A-Za-z]+)", tex)) <= LATEX_COMMANDS
+        assert tex.count("{") == tex.count("}")
+    else:
+        start, end, why = problem
+        assert 0 <= start < end <= max(len(tex), 1) and why
+    text = (f"bgc: 1\nmodel: tex\nparameters:\n  m: {{value: 1, latex: {_quoted(tex)}}}\n"
+            "elements:\n  s: {type: Se, effort: 1}\n  i: {type: I, mass: m}\nbonds: [s -> i]\n")
+    report = check_report("tex.yaml", text)
+    assert report.valid == (problem is None), [d.headline() for d in report.errors]
