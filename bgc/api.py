@@ -242,7 +242,7 @@ def check(paths, preferred: str = "integral") -> list[CheckReport]:
         raise UsageError("preferred must be 'integral' or 'derivative'")
     files = model_files(paths)
     if not files:  # only folders without model files were given: say so rather than print nothing
-        where = ", ".join(_shorter(str(p)) for p in paths)
+        where = ", ".join(_shorter(str(p), 200) for p in paths)
         raise UsageError(f"nothing to check: no model files (*.yaml or *.yml with a 'bgc:' line and no "
                          f"'scenario:' line) in {where}")
     return [check_model(p, preferred) for p in files]
