@@ -51,6 +51,10 @@ from . import tyre as _tyre  # noqa: E402
 
 app.command("tyre-curves")(_tyre.tyre_curves)
 
+from . import draw as _draw  # noqa: E402
+
+app.command("draw")(_draw.draw)
+
 
 def main(argv=None) -> int:
     """Console entry point: maps exceptions to exit codes (1 model, 2 usage, 3 internal)."""
