@@ -55,6 +55,11 @@ from . import draw as _draw  # noqa: E402
 
 app.command("draw")(_draw.draw)
 
+from . import sweep as _sweep  # noqa: E402
+
+app.command("sweep")(_sweep.sweep)
+app.command("sweep-map")(_sweep.sweep_map)
+
 
 def main(argv=None) -> int:
     """Console entry point: maps exceptions to exit codes (1 model, 2 usage, 3 internal)."""

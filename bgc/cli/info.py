@@ -36,8 +36,10 @@ def schema(
 ) -> None:
     """Write the JSON Schemas of model (and scenario) files."""
     from ..scenario import SCENARIO_SCHEMA_FILE, scenario_json_schema
+    from ..sweep import SWEEP_SCHEMA_FILE, sweep_json_schema
     files = {MODEL_SCHEMA_FILE: schema_text(model_json_schema()),
-             SCENARIO_SCHEMA_FILE: schema_text(scenario_json_schema())}
+             SCENARIO_SCHEMA_FILE: schema_text(scenario_json_schema()),
+             SWEEP_SCHEMA_FILE: schema_text(sweep_json_schema())}
     stale = []
     for name, text in files.items():
         path = out_dir / name
