@@ -44,6 +44,13 @@ def _html(text: str) -> str:
             .replace('"', "&quot;"))
 
 
+def _two_lines(top: str, bottom: str) -> str:
+    """An HTML label: `top`, and `bottom` smaller. A table, not <BR/>: with <BR/> an underscore
+    of the first line is drawn into the second by both renderers."""
+    return (f'<<TABLE BORDER="0" CELLBORDER="0" CELLSPACING="0" CELLPADDING="1"><TR><TD>{_html(top)}</TD></TR>'
+            f'<TR><TD><FONT POINT-SIZE="9">{_html(bottom)}</FONT></TD></TR></TABLE>>')
+
+
 def _short(name: str, owner: str | None) -> str:
     return name[len(owner) + 1:] if owner and name.startswith(owner + ".") else name
 
@@ -108,18 +115,15 @@ class Diagram:
             label = _q(e.kind)
             attrs.update(shape="circle", width="0.3", fixedsize="true", color="none", fontsize="16")
         elif e.kind in MODULUS_KINDS and e.law is not None and len(e.law.text) <= MAX_LAW_LABEL:
-            label = (f'<{_html(e.kind)}:{_html(e.law.text)}<BR/>'
-                     f'<FONT POINT-SIZE="9">{_html(name)}</FONT>>')
+            label = _two_lines(f"{e.kind}:{e.law.text}", name)
         else:
             label = _q(f"{e.kind}:{name}")
         if e.name in self.states:
             state = ", ".join(_short(x, owner) for x in self.states[e.name])
-            label = (f'<{_html(e.kind)}:{_html(name)}<BR/>'
-                     f'<FONT POINT-SIZE="9">state {_html(state)}</FONT>>')
+            label = _two_lines(f"{e.kind}:{name}", f"state {state}")
             attrs.update(shape="box", style="rounded,filled", fillcolor=STATE_FILL)
         elif e.name in self.derivative:
-            label = (f'<{_html(e.kind)}:{_html(name)}<BR/>'
-                     f'<FONT POINT-SIZE="9">derivative causality</FONT>>')
+            label = _two_lines(f"{e.kind}:{name}", "derivative causality")
             attrs.update(shape="box", style="rounded,filled,dashed", fillcolor=DERIVATIVE_FILL, color="#d9822b")
         if e.name in self.conflict_nodes:
             attrs.update(color=CONFLICT, fontcolor=CONFLICT, penwidth="2")
@@ -216,7 +220,8 @@ class Diagram:
         for s in g.signals:
             owner = _owner(s.name, self.paths)
             members.setdefault(owner, []).append(self._signal_node(s, owner))
-        title = g.name + (" (causal conflict)" if self.conflict_nodes else "")
+        title = g.name + (" (causal conflict)" if self.conflict_nodes else
+                          " (submodel: causality is assigned where it is instantiated)" if g.interface else "")
         lines = [f"digraph {_q(g.name)} {{",
                  f"  graph [rankdir=LR, label={_q(title)}, labelloc=t, fontsize=14, fontname=\"Helvetica\", "
                  "nodesep=0.35, ranksep=0.55];",

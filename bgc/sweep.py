@@ -551,6 +551,8 @@ def execute(plan: SweepPlan, jobs: int | None = None, scheduler: str | None = No
             try:
                 for t in tasks:
                     collect(run_task(*t))
+                    if done[t[1]].status == "interrupted":  # Ctrl-C inside the solver ends that run only
+                        raise KeyboardInterrupt
             except KeyboardInterrupt:
                 interrupted = True
         else:

@@ -170,6 +170,8 @@ def sweep(
               f"{', …' if len(bad) > 20 else ''}); their status and message are in the file", file=sys.stderr)
     if not quiet:
         print(f"{path}: {plan.runs} runs ({plan.kind} over {', '.join(plan.design)}), {ds.attrs['executor']}")
+    if any(st in ("interrupted", "not run") for st in ds["status"].values):
+        raise typer.Exit(130)
     if failed:
         raise typer.Exit(4)
 

@@ -79,7 +79,7 @@ def test_quarter_car_strokes_follow_the_causality_rules():
 
 def test_derivative_causality_and_conflicts_are_marked():
     dot = diagram_dot(check_model(ROOT / "models" / "examples" / "rigid_tf.yaml"))
-    assert re.search(r'label=<I:J2<BR/><FONT POINT-SIZE="9">derivative causality</FONT>>.*dashed', dot)
+    assert re.search(r'label=<.*<TD>I:J2</TD>.*derivative causality</FONT>.*dashed', dot)
     assert "state J1.p" in dot
     report = check_model(ROOT / "tests" / "errors" / "causal_conflict.yaml")
     dot = diagram_dot(report)

@@ -150,3 +150,19 @@ def test_sweep_schema_matches_code_and_the_study_validates():
     assert committed == schema_text(sw.sweep_json_schema()), "schemas/ is stale: run `bgc schema`"
     study = sw.load_sweep(ROOT / "studies" / "quarter_car_ride_map.yaml")
     assert study.grid is not None and set(study.summary) == {"body_acc_rms", "tyre_load_rms"}
+
+
+def test_ctrl_c_keeps_the_finished_runs(tmp_path, monkeypatch):
+    plan = sw.plan_sweep(BUMP, {"ks": [10000.0, 20000.0, 30000.0]}, "list", record=["body.f"], t_end=0.2)
+    real = sw.run_task
+
+    def second_run_interrupted(*task):
+        if task[1] == 1:
+            raise KeyboardInterrupt
+        return real(*task)
+
+    monkeypatch.setattr(sw, "run_task", second_run_interrupted)
+    path, ds = sw.sweep(plan, tmp_path / "i.nc", jobs=1)
+    assert list(ds["status"].values) == ["success", "not run", "not run"]
+    assert np.all(np.isfinite(ds["body.f"].values[0])) and np.all(np.isnan(ds["body.f"].values[1:]))
+    assert ds.attrs["success"] == 0
