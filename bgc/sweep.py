@@ -122,6 +122,8 @@ class Summary(Strict):
     final: str | None = None
     scale: float = 1.0
     divide_by: str | None = Field(None, description="a parameter (swept or not) to divide by")
+    after: float | None = Field(None, ge=0, description="take the statistic over t >= after only "
+                                "(leave out a start-up transient) [s]")
     unit: str | None = Field(None, description="unit of the result (default: the signal's, when not divided)")
 
     @model_validator(mode="after")
@@ -582,6 +584,11 @@ def execute(plan: SweepPlan, jobs: int | None = None, scheduler: str | None = No
 def summarise(s: Summary, t: np.ndarray, y: np.ndarray | None, divisor: float) -> float:
     if y is None or len(y) == 0 or not np.all(np.isfinite(y)):
         return math.nan
+    if s.after is not None:
+        keep = t >= s.after
+        t, y = t[keep], y[keep]
+        if len(y) == 0:
+            return math.nan
     stat, _ = s.stat
     if stat in ("rms", "mean"):
         span = t[-1] - t[0]
@@ -654,7 +661,8 @@ def to_dataset(plan: SweepPlan, outs: list[RunOutput], how: str):
             u_par = plan.parameters.get(s.divide_by, (0, ""))[1] if s.divide_by else ""
             unit = f"({u_sig})/({u_par})" if u_sig and u_par else u_sig if not s.divide_by else ""
         data[sname] = ("run", np.asarray(vals), {"units": unit, "long_name": f"{s.stat[0]} of {sig}"
-                                                 + (f" / {s.divide_by}" if s.divide_by else "")})
+                                                 + (f" / {s.divide_by}" if s.divide_by else "")
+                                                 + (f" (t >= {s.after:g} s)" if s.after is not None else "")})
     mod = plan.module
     attrs = {"Conventions": "CF-1.8", "title": f"bgc sweep {plan.name}", "bgc_version": __version__,
              "sweep": plan.name, "sweep_file": plan.source, "design": plan.kind,

@@ -172,15 +172,15 @@ def test_ride_rms_matches_the_frequency_domain(tmp_path):
     """Swept runs on the ISO 8608 multisine road against the steady state of the linear model:
     the road is 30 sines of amplitude A at w_k = k*pi rad/s, so the steady-state RMS of the body
     acceleration is sqrt(sum |s H(jw_k)|^2 A^2 / 2) (the sines are orthogonal over 2 s).
-    The simulated RMS is taken over t in [6, 16] s (five road periods) after the start-up
+    The swept RMS summaries are taken over t in [6, 16] s (`after: 6`, five road periods) after the start-up
     transient has decayed (slowest mode -1.7 1/s: e^(-1.7*6) ~ 4e-5); rtol 1e-6 of the solver
     and the transient bound the difference: 1e-4 relative."""
     road = ROOT / "models" / "suspension" / "passive_quarter_car_road.yaml"
     design = {"ks": [16000.0, 24000.0], "cs": [980.0, 1600.0]}
-    plan = sw.plan_sweep(road, design, "list", record=["body.e", "tyre.e"], t_end=16.0)
+    summary = {"acc": sw.Summary.model_validate({"rms": "body.e", "divide_by": "ms", "after": 6.0}),
+               "tyre": sw.Summary.model_validate({"rms": "tyre.e", "after": 6.0})}
+    plan = sw.plan_sweep(road, design, "list", summary=summary, record=["body.e", "tyre.e"], t_end=16.0)
     _, ds = sw.sweep(plan, tmp_path / "ride.nc", jobs=1)
-    t = ds["time"].values
-    win = t >= 6.0
     w, A = np.pi * np.arange(1, 31), 0.0224794
     for i, (ks, cs) in enumerate(zip(design["ks"], design["cs"])):
         lin = bgc.linearize(ROOT / "models" / "suspension" / "passive_quarter_car.yaml",
@@ -188,8 +188,6 @@ def test_ride_rms_matches_the_frequency_domain(tmp_path):
         H = lin.linear_model.frequency_response(w)
         acc = np.sqrt(np.sum((np.abs(1j * w * H[:, 0, 0]) * A) ** 2) / 2)
         tyre = np.sqrt(np.sum((np.abs(H[:, 1, 0]) * A) ** 2) / 2)
-        span = t[win][-1] - t[win][0]
-        sim_acc = np.sqrt(np.trapezoid((ds["body.e"].values[i, win] / 240.0) ** 2, t[win]) / span)
-        sim_tyre = np.sqrt(np.trapezoid(ds["tyre.e"].values[i, win] ** 2, t[win]) / span)
-        assert sim_acc == pytest.approx(acc, rel=1e-4)
-        assert sim_tyre == pytest.approx(tyre, rel=1e-4)
+        assert float(ds["acc"][i]) == pytest.approx(acc, rel=1e-4)
+        assert float(ds["tyre"][i]) == pytest.approx(tyre, rel=1e-4)
+    assert ds["acc"].attrs["long_name"] == "rms of body.e / ms (t >= 6 s)"
