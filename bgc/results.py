@@ -20,6 +20,7 @@ import difflib
 import json
 import math
 import os
+import re
 import uuid
 from dataclasses import dataclass
 from pathlib import Path
@@ -28,7 +29,8 @@ from urllib.parse import quote, unquote
 import h5py
 import numpy as np
 
-__all__ = ["Signal", "SimulationResult", "write_results", "read_results"]
+__all__ = ["Signal", "SimulationResult", "write_results", "read_results", "check_output_path",
+           "remove_stale_temporaries"]
 
 _FORMAT_NAME = "bgc-results"
 _FORMAT_VERSION = 1
@@ -108,6 +110,9 @@ class SimulationResult:
     energy_balance: dict[str, float] | None = None
     coordinate: str = "time"       # the dimension: "time" for simulations, "frequency" for responses
     coordinate_unit: str = "s"
+    # events that fired, in order: {"time": [...], "name": [...], "energy_jump": [...]} (see
+    # docs/results.md); None for a model without events
+    events: dict[str, list] | None = None
 
     def __post_init__(self) -> None:
         self.time = np.asarray(self.time, dtype=np.float64)
@@ -133,9 +138,18 @@ class SimulationResult:
                                 {k: (float(v), u) for k, (v, u) in other.parameters.items()})
                 and self.inputs == other.inputs
                 and _dict_equal(self.provenance, other.provenance)
-                and _dict_equal(self.energy_balance, other.energy_balance))
+                and _dict_equal(self.energy_balance, other.energy_balance)
+                and _events_equal(self.events, other.events))
 
     __hash__ = None  # type: ignore[assignment]
+
+
+def _events_equal(a, b) -> bool:
+    if a is None or b is None:
+        return a is None and b is None
+    return (list(a.get("name", [])) == list(b.get("name", []))
+            and all(np.array_equal(np.asarray(a.get(k, []), float), np.asarray(b.get(k, []), float), equal_nan=True)
+                    for k in ("time", "energy_jump")))
 
 
 def _close_matches(name: str, names: list[str], n: int = 5) -> list[str]:
@@ -351,6 +365,96 @@ def _write(result: SimulationResult, f: h5py.File) -> None:
     for key, value in (result.energy_balance or {}).items():
         f.attrs.create(_ENERGY_PREFIX + key, np.float64(value))
 
+    if result.events is not None:
+        _write_events(result.events, f)
+
+
+def _write_events(events: dict, f: h5py.File) -> None:
+    """/events: one entry per event that fired, along its own dimension `event`."""
+    names = [str(n) for n in events.get("name", [])]
+    g = f.create_group("events", track_order=True)
+    g.attrs.create("count", np.int64(len(names)))
+    for name in dict.fromkeys(names):
+        g.attrs.create(f"count_{name}", np.int64(names.count(name)))
+    t = g.create_dataset("time", data=np.asarray(events.get("time", []), dtype=np.float64), dtype="<f8",
+                         track_times=False)
+    _set_str(t.attrs, "units", "s")
+    _set_str(t.attrs, "description", "time at which the event fired")
+    d = g.create_dataset("name", data=np.array(names, dtype=object), dtype=h5py.string_dtype("utf-8"),
+                         track_times=False)
+    _set_str(d.attrs, "description", "name of the event")
+    e = g.create_dataset("energy_jump", data=np.asarray(events.get("energy_jump", [math.nan] * len(names)),
+                                                         dtype=np.float64), dtype="<f8", track_times=False)
+    _set_str(e.attrs, "units", "J")
+    _set_str(e.attrs, "description", "stored energy after the event's reset minus before (NaN: no audit)")
+
+
+_TMP_NAME = re.compile(r"^\..+\.(\d+)\.[0-9a-f]{12}\.tmp$")
+
+
+def _pid_alive(pid: int) -> bool:
+    if pid == os.getpid():
+        return True
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except (PermissionError, OverflowError, OSError):
+        return True  # someone else's process (or cannot tell): leave its file alone
+    return True
+
+
+def remove_stale_temporaries(folder) -> list[Path]:
+    """Delete the temporary files (`.NAME.PID.XXXXXXXXXXXX.tmp`) that runs killed while
+    writing left in `folder`: only those whose process no longer exists. Returns them."""
+    removed = []
+    try:
+        entries = list(os.scandir(folder))
+    except OSError:
+        return removed
+    for entry in entries:
+        m = _TMP_NAME.match(entry.name)
+        if not m or not entry.is_file(follow_symlinks=False) or _pid_alive(int(m.group(1))):
+            continue
+        try:
+            os.unlink(entry.path)
+            removed.append(Path(entry.path))
+        except OSError:
+            pass
+    return removed
+
+
+def check_output_path(path) -> Path:
+    """The results file `path`, once it is known that one can be written there; ValueError
+    (saying why) otherwise. Creates missing folders, as `write_results` would. Meant to
+    run before a simulation, so that a bad `-o` does not cost a whole run."""
+    text = os.fspath(path) if path is not None else ""
+    if not str(text).strip():
+        raise ValueError("the output file name is empty")
+    target = Path(text)
+    if target.is_dir():
+        raise ValueError(f"{target}: is a folder; give a file name, e.g. {target / 'results.h5'}")
+    folder = target.parent
+    for up in (folder, *folder.parents):
+        if up.exists():
+            if not up.is_dir():
+                raise ValueError(f"{target}: cannot create it: {up} is a file, not a folder")
+            break
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise ValueError(f"{target}: cannot create the folder {folder}: {exc.strerror or exc}") from None
+    probe = folder / f".{target.name}.{os.getpid()}.{uuid.uuid4().hex[:12]}.tmp"
+    try:
+        with open(probe, "xb"):
+            pass
+        probe.unlink()
+    except OSError as exc:
+        raise ValueError(f"{target}: cannot write in {folder}: {exc.strerror or exc}") from None
+    if target.exists() and not os.access(target, os.W_OK) and not os.access(folder, os.W_OK):
+        raise ValueError(f"{target}: cannot replace the existing file")
+    return target
+
 
 def write_results(result: SimulationResult, path) -> Path:
     """Write `result` to `path` (HDF5, netCDF-4 compatible) and return the path.
@@ -364,6 +468,7 @@ def write_results(result: SimulationResult, path) -> Path:
     _check(result)
     folder = target.parent
     folder.mkdir(parents=True, exist_ok=True)
+    remove_stale_temporaries(folder)
     tmp = folder / f".{target.name}.{os.getpid()}.{uuid.uuid4().hex[:12]}.tmp"
     try:
         with h5py.File(tmp, "x", track_order=True) as f:  # "x": fail if the name exists
@@ -441,6 +546,14 @@ def read_results(path) -> SimulationResult:
             for h5name, value in f["inputs"].attrs.items():
                 inputs[_decode_name(h5name)] = str(_plain(value))
 
+        events = None
+        if isinstance(f.get("events"), h5py.Group) and "time" in f["events"]:
+            g = f["events"]
+            events = {"time": [float(v) for v in np.asarray(g["time"][()], float)],
+                      "name": [_plain(v) for v in g["name"][()]] if "name" in g else [],
+                      "energy_jump": [float(v) for v in np.asarray(g["energy_jump"][()], float)]
+                      if "energy_jump" in g else []}
+
         root = f.attrs
         try:
             types = json.loads(_text(root, "bgc_provenance_types", "{}"))
@@ -465,5 +578,5 @@ def read_results(path) -> SimulationResult:
             provenance[key] = value
 
     return SimulationResult(time=time, signals=signals, parameters=parameters, inputs=inputs,
-                            provenance=provenance, energy_balance=energy or None, coordinate=coord,
+                            provenance=provenance, energy_balance=energy or None, events=events, coordinate=coord,
                             coordinate_unit=coord_unit or ("s" if coord == "time" else ""))

@@ -45,6 +45,8 @@ def available(mod) -> dict[str, list[str]]:
     groups["signals"] = [n for n in mod.SIGNALS if _is_block_output(mod, n)]
     if groups["energies"] or groups["powers"]:
         groups["energies"] += ["audit.stored", "audit.supplied", "audit.dissipated", "audit.residual"]
+        if getattr(mod, "EVENTS", ()):
+            groups["energies"].insert(-1, "audit.reset")
     return groups
 
 
@@ -120,20 +122,48 @@ def build_signals(prep, outcome, audit: bool, hybrid=None):
             else:
                 desc = f"{kind} of {mod.ELEMENT_KINDS.get(owner, '')} '{name.rsplit('.', 1)[0]}'"
             out.append(Signal(name, np.asarray(values[name], float).copy(), units.get(name, ""), desc, kind))
+    fired = list(getattr(hybrid, "fired", ())) if hybrid is not None else []
+    jumps = reset_energies(prep, fired) if audit else np.full(len(fired), np.nan)
+    events = {"time": [e.t for e in fired], "name": [e.name for e in fired],
+              "energy_jump": [float(j) for j in jumps]} if getattr(mod, "EVENTS", ()) else None
     if audit and len(T):
         stored = sum(energies.values()) if energies else np.zeros_like(T)
         supplied, dissipated = outcome.y[n], outcome.y[n + 1]
-        residual = (stored - stored[0]) - (supplied - dissipated)
+        # a reset at te changes the stored energy between the grid point at te (which holds the
+        # state just before the reset) and the next one: count it from the first point after te
+        reset = np.zeros_like(T)
+        for e, j in zip(fired, jumps):
+            reset[T > e.t] += j
+        residual = (stored - stored[0]) - (supplied - dissipated) - reset
         for name, v, desc in (("audit.stored", stored, "total stored energy"),
                               ("audit.supplied", supplied, "energy supplied by all sources since start"),
                               ("audit.dissipated", dissipated, "energy dissipated by all R elements since start"),
-                              ("audit.residual", residual, "energy balance residual: ΔE_stored − (W_supplied − W_dissipated)")):
+                              ("audit.reset", reset, "stored energy changed by event resets since start"),
+                              ("audit.residual", residual,
+                               "energy balance residual: ΔE_stored − (W_supplied − W_dissipated) − ΔE_resets")):
             if name in prep.record:
                 out.append(Signal(name, np.asarray(v, float).copy(), "J", desc, "audit"))
         # scale: the energy that moved, so that a conservative exchange between storages counts
         moved = sum(float(np.max(np.abs(e - e[0]))) for e in energies.values()) if energies else 0.0
-        scale = max(abs(supplied[-1]), abs(dissipated[-1]), abs(stored[-1] - stored[0]), moved, 1e-300)
+        scale = max(abs(supplied[-1]), abs(dissipated[-1]), abs(stored[-1] - stored[0]), moved,
+                    float(np.sum(np.abs(jumps))) if len(jumps) else 0.0, 1e-300)
         balance = {"stored_change": float(stored[-1] - stored[0]), "supplied": float(supplied[-1]),
-                   "dissipated": float(dissipated[-1]), "residual": float(residual[-1]),
+                   "dissipated": float(dissipated[-1]), "reset": float(reset[-1]), "residual": float(residual[-1]),
                    "relative_residual": float(abs(residual[-1]) / scale)}
-    return out, balance
+    return out, balance, events
+
+
+def reset_energies(prep, fired) -> np.ndarray:
+    """Stored energy after minus before each event's reset (from the module's `energies`):
+    the energy a reset adds to (> 0) or removes from (< 0) the storages."""
+    mod = prep.module
+    if not fired or not mod.ENERGIES:
+        return np.zeros(len(fired))
+    T = np.array([e.t for e in fired] * 2)
+    X = np.column_stack([e.x_before for e in fired] + [e.x_after for e in fired])
+    U = np.array([s.value(T) for s in prep.inputs]).reshape(-1, len(T))
+    D = np.array([e.d_before for e in fired] + [e.d_after for e in fired], dtype=float).reshape(len(T), -1).T
+    if D.size:
+        U = np.vstack([U, D])
+    stored = sum(np.asarray(v, float) * np.ones(len(T)) for v in mod.energies(T, X, U, prep.params).values())
+    return stored[len(fired):] - stored[:len(fired)]

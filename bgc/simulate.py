@@ -43,6 +43,7 @@ class Outcome:
     njev: int = 0
     nlu: int = 0
     steps: int = 0
+    solvers: int = 0         # scipy solvers built (restarts + 1)
 
 
 def output_grid(t0: float, t1: float, dt: float | None, points: int | None) -> np.ndarray:
@@ -53,6 +54,18 @@ def output_grid(t0: float, t1: float, dt: float | None, points: int | None) -> n
             grid = np.append(grid, t1)
         return grid
     return np.linspace(t0, t1, points or DEFAULT_POINTS)
+
+
+@dataclass
+class FiredEvent:
+    """One event as it fired: the states and discrete values just before and after its reset."""
+    t: float
+    index: int
+    name: str
+    x_before: np.ndarray
+    d_before: tuple
+    x_after: np.ndarray
+    d_after: tuple
 
 
 class Hybrid:
@@ -83,6 +96,7 @@ class Hybrid:
                 if j > 10_000_000:
                     break
         self.n_events_fired = 0
+        self.fired: list[FiredEvent] = []
 
     @property
     def active(self) -> bool:
@@ -91,34 +105,41 @@ class Hybrid:
     def u(self, t):
         return [s(t) for s in self.scalars] + self.d
 
-    def sample(self, t: float, y) -> None:
+    def sample(self, t: float, y) -> bool:
+        """Run the controllers due at t; True if a discrete value changed (a discontinuity)."""
         due = self.samples.get(round(t, 12))
         if not due:
-            return
+            return False
         x, u = y[:self.n].tolist(), self.u(t)
         changes = {}
         for k in due:
             targets = self.mod.CONTROLLERS[k][3]
             changes.update(zip(targets, self.updates[k](t, x, u, self.p)))
-        self._apply(t, changes)
+        return self._apply(t, changes)
 
-    def _apply(self, t, changes: dict, y=None):
+    def _apply(self, t, changes: dict, y=None) -> bool:
+        before = tuple(self.d)
         for name, value in changes.items():
             if name in self.names:
                 self.d[self.names.index(name)] = float(value)
             elif y is not None and name in self.mod.STATES:
                 y[self.mod.STATES.index(name)] = float(value)
-        self.history.append((t, tuple(self.d)))
+        after = tuple(self.d)
+        if after != before or y is not None:
+            self.history.append((t, after))
+        return after != before
 
     def guards(self, t, y):
         return np.asarray(self.mod.event_guards(t, y[:self.n].tolist(), self.u(t), self.p), dtype=float)
 
     def fire(self, i: int, t: float, y) -> np.ndarray:
         y = np.array(y, dtype=float)
+        before, d_before = y[:self.n].copy(), tuple(self.d)
         targets = self.events[i][2]
         values = getattr(self.mod, f"event_{i}")(t, y[:self.n].tolist(), self.u(t), self.p)
         self._apply(t, dict(zip(targets, values)), y)
         self.n_events_fired += 1
+        self.fired.append(FiredEvent(t, i, self.events[i][0], before, d_before, y[:self.n].copy(), tuple(self.d)))
         return y
 
     def crossed(self, g_old, g_new) -> list[int]:
@@ -141,94 +162,154 @@ class Hybrid:
 
 
 MAX_EVENTS = 1_000_000
+# one-step methods: after a change of the right-hand side (a controller sample that changed a
+# discrete value, an input breakpoint) the same solver continues from the sample once its
+# stored derivative is refreshed; its step size, Jacobian and LU factors stay valid. The
+# multistep methods (BDF, LSODA) keep a history that the change invalidates: they restart,
+# with the last step size and (BDF) the last Jacobian.
+ONE_STEP = {"Radau", "RK45", "DOP853"}
+_NUMERIC = (ValueError, ZeroDivisionError, OverflowError, ArithmeticError, np.linalg.LinAlgError)
+
+
+def _cached_first(jac, J):
+    """A Jacobian callable that returns J at its first call (the solver's construction) and
+    evaluates afterwards: a restarted solver starts from the last Jacobian."""
+    first = [J]
+
+    def jac_once(t, y):
+        if first:
+            return first.pop()
+        return jac(t, y)
+    return jac_once
 
 
 def integrate_ode(fun, jac, t0, y0, t_eval, breakpoints, method="Radau", rtol=1e-6, atol=1e-9,
-                  max_step=None, first_step=None, progress=None, names=(), hybrid: Hybrid | None = None) -> Outcome:
-    """Integrate dy/dt = fun(t, y) over t_eval, restarting at breakpoints, controller samples and events."""
+                  max_step=None, first_step=None, progress=None, names=(), hybrid: Hybrid | None = None,
+                  timeout: float | None = None) -> Outcome:
+    """Integrate dy/dt = fun(t, y) over t_eval, stopping at breakpoints, controller samples and events.
+
+    A sample that changes no discrete value is no discontinuity: the solver goes on as it
+    was. A timeout (wall-clock seconds) ends the run with status 'timeout'; Ctrl-C with
+    status 'interrupted'; both keep every point computed so far.
+    """
     from scipy.optimize import brentq
+    from . import interrupts
     cls = METHODS[method]
     t_end = float(t_eval[-1])
     samples = sorted(hybrid.samples) if hybrid else []
-    cuts = sorted({float(b) for b in list(breakpoints) + samples if t0 < b < t_end}) + [t_end]
+    bps = {float(b) for b in breakpoints if t0 < b < t_end}
+    cuts = sorted(bps | {float(s) for s in samples if t0 < s < t_end}) + [t_end]
     Y = np.full((len(y0), len(t_eval)), np.nan)
-    if len(y0) == 0:  # a model of signals only: nothing to integrate
-        return Outcome(t_eval, Y, "success", "no states: the outputs are algebraic")
-    k = 0
-    t, y = float(t0), np.asarray(y0, dtype=float)
-    if hybrid:
-        hybrid.sample(t, y)
-    if t_eval[0] <= t0:
-        Y[:, 0] = y0
-        k = 1
     out = Outcome(t_eval, Y, "success", "the solver reached the end time")
+    if len(y0) == 0:  # a model of signals only: nothing to integrate
+        out.message = "no states: the outputs are algebraic"
+        return out
+    deadline = _time.monotonic() + timeout if timeout else None
     opts = {"rtol": rtol, "atol": atol}
     if max_step:
         opts["max_step"] = max_step
     if method in IMPLICIT and jac is not None:
         opts["jac"] = jac
     use_events = bool(hybrid and hybrid.events)
-    solver = None
-    rearm: list[int] = []
+    st = {"k": 0, "t": float(t0), "solver": None, "phase": "starting the solver"}
+    y = np.asarray(y0, dtype=float)
 
-    def count():
+    def count(solver):
         if solver is not None:
             out.nfev += solver.nfev
             out.njev += getattr(solver, "njev", 0)
             out.nlu += getattr(solver, "nlu", 0)
 
     def finish(status, message, t_fail=math.nan):
-        count()
+        count(st["solver"])
+        st["solver"] = None
+        k = st["k"]
         out.status, out.message, out.t_failed = status, message, t_fail
         out.t, out.y = t_eval[:k], Y[:, :k]
         return out
 
-    def fill(upto: float, sol, t_step: float, y_step):
-        nonlocal k
+    def fill(upto: float, solver, t_step: float, y_step):
+        k = st["k"]
+        if k >= len(t_eval) or t_eval[k] > upto:
+            return
         j = int(np.searchsorted(t_eval, upto, side="right"))
-        if j > k:
-            if t_step == t_eval[j - 1] and j - k == 1:
-                Y[:, k] = y_step
-            else:
-                Y[:, k:j] = sol(t_eval[k:j])
-                if t_eval[j - 1] == t_step:
-                    Y[:, j - 1] = y_step
-            k = j
+        if j - k == 1 and t_eval[k] == t_step:
+            Y[:, k] = y_step
+        else:
+            Y[:, k:j] = solver(t_eval[k:j]) if callable(solver) else solver.dense_output()(t_eval[k:j])
+            if t_eval[j - 1] == t_step:
+                Y[:, j - 1] = y_step
+        st["k"] = j
 
-    ci = 0
-    while ci < len(cuts):
-        seg_end = cuts[ci]
-        if seg_end <= t:
-            ci += 1
-            continue
+    def build(t, y, bound, h=None, J=None):
         kw = dict(opts)
-        if first_step:
-            kw["first_step"] = min(first_step, seg_end - t)
-        try:
-            solver = cls(fun, t, y, seg_end, **kw)
-            g_old = hybrid.guards(t, y) if use_events else None
-            if use_events and rearm:
-                # an event just fired: its guard sits on zero within root-finding precision;
-                # it must leave zero before it can fire again (no re-triggering at one instant)
-                for i in rearm:
-                    d = hybrid.events[i][1]
-                    g_old[i] = abs(g_old[i]) if d > 0 else (-abs(g_old[i]) if d < 0 else 0.0)
-                rearm = []
-        except (ValueError, ZeroDivisionError, OverflowError, ArithmeticError, np.linalg.LinAlgError) as exc:
-            solver = None
-            return finish("failed", f"cannot start the solver at t = {t:.9g}: {type(exc).__name__}: {exc}", t)
-        restarted = False
-        while solver.status == "running":
-            try:
-                msg = solver.step()
-            except KeyboardInterrupt:
-                return finish("interrupted", f"interrupted by the user at t = {solver.t:.9g}", solver.t)
-            except (ValueError, ZeroDivisionError, OverflowError, ArithmeticError, np.linalg.LinAlgError) as exc:
-                state = _describe(solver.y, names)
-                return finish("failed", f"evaluating the model failed near t = {solver.t:.9g}: "
-                              f"{type(exc).__name__}: {exc}; state: {state}", solver.t)
+        if h:
+            kw["first_step"] = min(h, bound - t)
+        elif first_step:
+            kw["first_step"] = min(first_step, bound - t)
+        if J is not None and "jac" in kw:
+            kw["jac"] = _cached_first(jac, J)
+        interrupts.hook("restart" if out.solvers else "start")
+        solver = cls(fun, t, y, bound, **kw)
+        out.solvers += 1
+        if J is not None and hasattr(solver, "current_jac"):
+            solver.current_jac = False  # an old Jacobian: re-evaluate it if Newton struggles
+        return solver
+
+    def last_step(solver) -> float:
+        return float(getattr(solver, "h_abs", 0.0) or abs(solver.t - (solver.t_old or solver.t)))
+
+    def go_on(solver, bound, changed: bool):
+        """The same solver continues to `bound`, or a new one if the change needs it."""
+        if changed and method not in ONE_STEP:
+            count(solver)
+            J = getattr(solver, "J", None)
+            return build(solver.t, solver.y, bound, h=last_step(solver), J=J)
+        solver.t_bound, solver.status = bound, "running"
+        if method == "LSODA":  # ODEPACK reads its critical time from rwork[0] at every call
+            solver._lsoda_solver._integrator.rwork[0] = bound
+        if changed:
+            solver.f = fun(solver.t, solver.y)
+            out.nfev += 1
+        return solver
+
+    try:
+        st["phase"] = "a controller update"
+        if hybrid:
+            hybrid.sample(st["t"], y)
+        if t_eval[0] <= t0:
+            Y[:, 0] = y0
+            st["k"] = 1
+        ci = 0
+        while cuts[ci] <= st["t"]:
+            ci += 1
+        st["phase"] = "starting the solver"
+        solver = st["solver"] = build(st["t"], y, cuts[ci])
+        g_old = hybrid.guards(st["t"], y) if use_events else None
+        while True:
+            if solver.status == "finished":
+                t, y = solver.t, solver.y
+                st["t"] = t
+                ci += 1
+                st["phase"] = "a controller update"
+                changed = hybrid.sample(t, y) if hybrid else False
+                if ci >= len(cuts):
+                    break
+                changed = changed or t in bps
+                st["phase"] = "restarting the solver"
+                solver = st["solver"] = go_on(solver, cuts[ci], changed)
+                if use_events and changed:
+                    g_old = hybrid.guards(t, solver.y)
+                continue
+            st["phase"] = "a solver step"
+            msg = solver.step()
             out.steps += 1
-            if not np.all(np.isfinite(solver.y)):
+            if interrupts.requested():
+                raise KeyboardInterrupt  # a KeyboardInterrupt lost inside a callback
+            if deadline is not None and _time.monotonic() > deadline:
+                return finish("timeout", f"the wall-clock timeout of {timeout:g} s ran out at t = {solver.t:.9g}",
+                              solver.t)
+            if not math.isfinite(float(np.sum(solver.y))) and not np.all(np.isfinite(solver.y)):
                 bad = [names[i] if i < len(names) else f"y[{i}]" for i in np.flatnonzero(~np.isfinite(solver.y))]
                 return finish("failed", f"the solution became NaN/inf at t = {solver.t:.9g} in "
                               f"{', '.join(bad)}", solver.t)
@@ -236,61 +317,56 @@ def integrate_ode(fun, jac, t0, y0, t_eval, breakpoints, method="Radau", rtol=1e
                 return finish("failed", f"the solver failed at t = {solver.t:.9g}: {msg}; "
                               f"state: {_describe(solver.y, names)}", solver.t)
             if use_events:
-                try:
-                    g_new = hybrid.guards(solver.t, solver.y)
-                    # a step can span two crossings of a guard: look inside it too
+                st["phase"] = "an event"
+                g_new = hybrid.guards(solver.t, solver.y)
+                hit = hybrid.crossed(g_old, g_new)
+                if hit:
+                    # a guard changed sign over the step: locate the crossing on the dense output
                     sol = solver.dense_output()
-                    lo, hi, g_lo, hit = solver.t_old, solver.t, g_old, []
-                    for ts in list(np.linspace(solver.t_old, solver.t, 5)[1:-1]) + [solver.t]:
-                        g_mid = g_new if ts == solver.t else hybrid.guards(ts, sol(ts))
-                        hit = hybrid.crossed(g_lo, g_mid)
-                        if hit:
-                            hi = ts
-                            break
-                        lo, g_lo = ts, g_mid
-                    if hit:
-                        roots = []
-                        for i in hit:
-                            gi = lambda s, i=i: hybrid.guards(s, sol(s))[i]  # noqa: E731
-                            a, b = gi(lo), gi(hi)
-                            te = brentq(gi, lo, hi, xtol=1e-14, rtol=4 * np.finfo(float).eps) \
-                                if a * b < 0 else hi
-                            roots.append((te, i))
-                        te = min(r[0] for r in roots)
-                        ye = sol(te)
-                        fill(te, sol, te, ye)
-                        fired = []
-                        for tr, i in sorted(roots):
-                            if tr <= te + 1e-12 * max(1.0, abs(te)):
-                                ye = hybrid.fire(i, te, ye)
-                                fired.append(i)
-                        if hybrid.n_events_fired > MAX_EVENTS:
-                            return finish("failed", f"more than {MAX_EVENTS} events (chattering?) by t = {te:.9g}", te)
-                        count()
-                        solver = None
-                        t, y = te, ye
-                        rearm = fired
-                        restarted = True
-                        break
-                    g_old = g_new
-                except (ValueError, ZeroDivisionError, OverflowError, ArithmeticError) as exc:
-                    return finish("failed", f"evaluating an event near t = {solver.t:.9g} failed: "
-                                  f"{type(exc).__name__}: {exc}", solver.t)
-            fill(solver.t, solver.dense_output() if k < len(t_eval) and t_eval[min(k, len(t_eval) - 1)] <= solver.t
-                 else None, solver.t, solver.y)
+                    lo, hi, roots = solver.t_old, solver.t, []
+                    for i in hit:
+                        gi = lambda s, i=i: hybrid.guards(s, sol(s))[i]  # noqa: E731
+                        a, b = g_old[i], g_new[i]
+                        te = brentq(gi, lo, hi, xtol=1e-14, rtol=4 * np.finfo(float).eps) \
+                            if a * b < 0 else hi
+                        roots.append((te, i))
+                    te = min(r[0] for r in roots)
+                    ye = sol(te)
+                    fill(te, sol, te, ye)
+                    fired = []
+                    for tr, i in sorted(roots):
+                        if tr <= te + 1e-12 * max(1.0, abs(te)):
+                            ye = hybrid.fire(i, te, ye)
+                            fired.append(i)
+                    if hybrid.n_events_fired > MAX_EVENTS:
+                        return finish("failed", f"more than {MAX_EVENTS} events (chattering?) by t = {te:.9g}", te)
+                    count(solver)
+                    st["solver"], st["t"] = None, te
+                    st["phase"] = "restarting the solver after an event"
+                    solver = st["solver"] = build(te, ye, cuts[ci])
+                    g_old = hybrid.guards(te, ye)
+                    # an event just fired: its guard sits on zero within root-finding precision;
+                    # it must leave zero before it can fire again (no re-triggering at one instant)
+                    for i in fired:
+                        d = hybrid.events[i][1]
+                        g_old[i] = abs(g_old[i]) if d > 0 else (-abs(g_old[i]) if d < 0 else 0.0)
+                    continue
+                g_old = g_new
+            fill(solver.t, solver, solver.t, solver.y)
+            st["t"] = solver.t
             if progress is not None:
                 progress(solver.t)
-        if restarted:
-            continue
-        count()
-        t, y = solver.t, solver.y
-        solver = None
-        if hybrid:
-            try:
-                hybrid.sample(t, y)
-            except (ValueError, ZeroDivisionError, OverflowError, ArithmeticError) as exc:
-                return finish("failed", f"a controller update at t = {t:.9g} failed: {type(exc).__name__}: {exc}", t)
-        ci += 1
+    except KeyboardInterrupt:
+        t = st["solver"].t if st["solver"] is not None else st["t"]
+        return finish("interrupted", f"interrupted by the user at t = {t:.9g} ({st['phase']})", t)
+    except _NUMERIC as exc:
+        solver = st["solver"]
+        t = solver.t if solver is not None else st["t"]
+        what = {"a solver step": "evaluating the model failed near",
+                "an event": "evaluating an event failed near",
+                "a controller update": "a controller update failed at"}.get(st["phase"], f"{st['phase']} failed at")
+        state = f"; state: {_describe(solver.y, names)}" if solver is not None and st["phase"] == "a solver step" else ""
+        return finish("failed", f"{what} t = {t:.9g}: {type(exc).__name__}: {exc}{state}", t)
     return finish("success", "the solver reached the end time")
 
 
@@ -440,8 +516,22 @@ def make_functions(mod, params, inputs, audit: bool, hybrid: Hybrid | None = Non
     return fun, (jac if getattr(mod, "HAS_JACOBIAN", True) else None)
 
 
-def run_prepared(prep: Prepared, progress=None):
-    """Integrate a prepared scenario; returns (SimulationResult, Outcome)."""
+def _functions(mod, params, inputs, audit, hybrid, method):
+    """make_functions, told the solver method when it takes it (sparse or dense Jacobian)."""
+    import inspect
+    if "method" in inspect.signature(make_functions).parameters:
+        return make_functions(mod, params, inputs, audit, hybrid, method=method)
+    return make_functions(mod, params, inputs, audit, hybrid)
+
+
+def run_prepared(prep: Prepared, progress=None, timeout: float | None = None):
+    """Integrate a prepared scenario; returns (SimulationResult, Outcome).
+
+    `timeout`: wall-clock seconds for the integration; when they run out the result holds
+    what was computed, with status 'timeout'. Ctrl-C gives status 'interrupted', wherever it
+    lands (see bgc.interrupts): the signals are then still built from what was computed.
+    """
+    from . import interrupts
     from .results import SimulationResult
     from .results_select import build_signals
     mod, sc = prep.module, prep.scenario
@@ -449,11 +539,11 @@ def run_prepared(prep: Prepared, progress=None):
         len(mod.ENERGIES) + len(mod.SOURCES) + len(mod.DISSIPATORS) > 0)
     hybrid = Hybrid(mod, prep.params, [s.scalar for s in prep.inputs], float(prep.t_eval[0]), float(prep.t_eval[-1]))
     hybrid = hybrid if hybrid.active else None
-    fun, jac = make_functions(mod, prep.params, prep.inputs, audit, hybrid)
+    s = sc.solver
+    fun, jac = _functions(mod, prep.params, prep.inputs, audit, hybrid, s.method)
     y0 = np.concatenate([prep.x0, [0.0, 0.0]]) if audit else prep.x0
     bps = sorted({b for s in prep.inputs for b in s.breakpoints})
     names = tuple(mod.STATES) + (("audit.supplied", "audit.dissipated") if audit else ())
-    s = sc.solver
     wall = _time.perf_counter()
     # overflow and invalid operations are reported through the solver's failure (NaN/inf
     # check), not as numpy warnings that show lines of generated code
@@ -464,25 +554,92 @@ def run_prepared(prep: Prepared, progress=None):
         blind = audit and not hasattr(mod, "audit_jac")
         atol = np.concatenate([np.full(len(prep.x0), s.atol), [np.inf, np.inf]]) if blind else s.atol
         outcome = integrate_ode(fun, jac, prep.t_eval[0], y0, prep.t_eval, bps, s.method, s.rtol, atol,
-                                s.max_step, s.first_step, progress, names, hybrid)
+                                s.max_step, s.first_step, progress, names, hybrid, timeout)
         wall = _time.perf_counter() - wall
-        signals, balance = build_signals(prep, outcome, audit, hybrid)
+        # what was computed is turned into signals whatever happens now: Ctrl-C only marks it
+        with interrupts.deferred():
+            interrupts.hook("signals")
+            signals, balance, events = build_signals(prep, outcome, audit, hybrid)
+    if interrupts.requested() and outcome.status == "success":
+        mark_interrupted(outcome, "while building the signals")
     prov = {
         "bgc_version": __version__, "model": mod.MODEL, "model_file": str(prep.model_path),
         "model_sha256": prep.model_sha256, "scenario": sc.scenario, "scenario_file": str(prep.scenario_path),
         "scenario_sha256": prep.scenario_sha256, "solver": s.method, "rtol": s.rtol, "atol": s.atol,
         "max_step": s.max_step if s.max_step else math.inf,
         "nfev": outcome.nfev, "njev": outcome.njev, "nlu": outcome.nlu, "steps": outcome.steps,
+        "solvers": outcome.solvers,
         "success": outcome.status == "success", "status": outcome.status, "message": outcome.message,
         "t_failed": outcome.t_failed, "wall_time": wall,
         "created": _dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds"),
     }
+    if events is not None:
+        prov["events_fired"] = len(events["time"])
     units = dict(zip(mod.PARAMETERS, mod.PARAMETER_UNITS))
     result = SimulationResult(
         time=outcome.t.copy(), signals=signals,
         parameters={k: (v, units.get(k, "")) for k, v in zip(mod.PARAMETERS, prep.params)},
-        inputs={s.name: s.description for s in prep.inputs}, provenance=prov, energy_balance=balance)
+        inputs={s.name: s.description for s in prep.inputs}, provenance=prov, energy_balance=balance,
+        events=events)
     return result, outcome
+
+
+def mark_interrupted(outcome: Outcome, when: str) -> None:
+    """A run that had finished but was interrupted afterwards: complete, yet marked."""
+    outcome.status = "interrupted"
+    outcome.message = f"interrupted by the user {when}, after the solver had reached the end time"
+
+
+def mark_result_interrupted(result, when: str) -> None:
+    prov = result.provenance
+    prov.update(success=False, status="interrupted",
+                message=f"interrupted by the user {when}" + (
+                    ", after the solver had reached the end time" if prov.get("status") == "success" else
+                    f"; before that: {prov.get('message', '')}"))
+
+
+def write_marked(result, path: Path, outcome: Outcome | None = None) -> Path:
+    """Write `result`; a Ctrl-C during the write is held until the file is whole, then the
+    file is written again marked interrupted (and so is `outcome`)."""
+    from . import interrupts
+    from .results import write_results
+    with interrupts.deferred():
+        before = interrupts.requested()
+        interrupts.hook("write")
+        path = write_results(result, path)
+        if interrupts.requested() and not before and result.provenance.get("status") == "success":
+            mark_result_interrupted(result, "while writing the results")
+            if outcome is not None:
+                outcome.status, outcome.message = "interrupted", result.provenance["message"]
+            path = write_results(result, path)
+    return path
+
+
+def interrupted_before_run(scenario_path, output, when: str) -> Path | None:
+    """Ctrl-C before the integration started (start-up, compiling the model): an empty
+    results file marked interrupted, where the run would have written its results."""
+    from . import interrupts
+    from .results import SimulationResult, write_results
+    with interrupts.deferred():
+        target = Path(output) if output is not None else None
+        sc = None
+        if target is None:
+            try:
+                sc, _, _ = load_scenario(Path(scenario_path))
+            except (OSError, ValueError):
+                sc = None
+            if sc is None:
+                return None
+            target = Path(sc.output) if sc.output else Path("outputs") / f"{sc.scenario}.h5"
+        prov = {"bgc_version": __version__, "scenario_file": str(scenario_path),
+                "scenario": getattr(sc, "scenario", "") or "", "success": False, "status": "interrupted",
+                "message": f"interrupted by the user {when}; nothing was integrated",
+                "created": _dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds")}
+        result = SimulationResult(time=np.zeros(0), signals=[], parameters={}, inputs={}, provenance=prov)
+        try:
+            return write_results(result, target)
+        except (OSError, ValueError):
+            return None
 
 
 def default_output(prep: Prepared) -> Path:
@@ -491,17 +648,33 @@ def default_output(prep: Prepared) -> Path:
     return Path("outputs") / f"{prep.scenario.scenario}.h5"
 
 
-def simulate(scenario_path, overrides=None, t_end=None, output=None, progress=None, write=True):
+def output_path(path) -> Path:
+    """`path` checked for writing before a run (UsageError saying why, exit 2)."""
+    from .results import check_output_path
+    try:
+        return check_output_path(path)
+    except ValueError as exc:
+        raise UsageError(f"-o/--output: {exc}") from None
+
+
+def simulate(scenario_path, overrides=None, t_end=None, output=None, progress=None, write=True,
+             timeout: float | None = None):
     """Run a scenario and write its results; returns (SimulationResult, path or None).
 
-    Raises SimulationError (with `.result`, already written) when the solver fails.
+    `timeout`: wall-clock seconds for the integration (status 'timeout' when they run out).
+    Raises SimulationError (with `.result`, already written) when the solver fails, times
+    out or is interrupted (Ctrl-C).
     """
-    from .results import write_results
-    prep = prepare(scenario_path, overrides, t_end)
-    result, outcome = run_prepared(prep, progress)
-    path = None
-    if write:
-        path = write_results(result, Path(output) if output else default_output(prep))
+    from . import interrupts
+    if timeout is not None and not (timeout > 0 and math.isfinite(timeout)):
+        raise UsageError(f"timeout must be a positive number of seconds, got {timeout}")
+    target = output_path(output) if write and output is not None else None
+    with interrupts.handled():
+        prep = prepare(scenario_path, overrides, t_end)
+        if write and target is None:
+            target = output_path(default_output(prep))
+        result, outcome = run_prepared(prep, progress, timeout)
+        path = write_marked(result, target, outcome) if write else None
     if outcome.status != "success":
         raise SimulationError(outcome.message + (f"; partial results written to {path}" if path else ""), result)
     return result, path

@@ -16,11 +16,55 @@ def simulate(
     set_: Optional[List[str]] = typer.Option(None, "--set", help="parameter override NAME=VALUE (repeatable)"),
     t_end: Optional[float] = typer.Option(None, "--t-end", help="end time [s]"),
     output: Optional[Path] = typer.Option(None, "-o", "--output", help="results file (.h5)"),
+    timeout: Optional[float] = typer.Option(None, "--timeout", help="wall-clock limit [s] for the integration; "
+                                            "when it runs out the partial results are written (exit 4)"),
     quiet: bool = typer.Option(False, "--quiet", "-q", help="no progress bar, no summary"),
 ) -> None:
-    """Simulate a scenario and write HDF5 results (outputs/<scenario>.h5 by default)."""
+    """Simulate a scenario and write HDF5 results (outputs/<scenario>.h5 by default).
+
+    Exit 0 on success, 4 when the solver fails or the timeout runs out, 130 on Ctrl-C; in
+    both cases the results computed so far are written, marked unsuccessful.
+    """
+    from .. import interrupts
     from .. import simulate as sim
-    prep = sim.prepare(scenario, sim.parse_overrides(set_), t_end)
+    from ..errors import UsageError
+    if timeout is not None and not (timeout > 0 and timeout < float("inf")):
+        raise UsageError(f"--timeout must be a positive number of seconds, got {timeout}")
+    with interrupts.handled():
+        try:
+            interrupts.hook("startup")
+            # a bad -o is refused before the model is compiled and simulated
+            target = sim.output_path(output) if output is not None else None
+            prep = sim.prepare(scenario, sim.parse_overrides(set_), t_end)
+            if target is None:
+                target = sim.output_path(sim.default_output(prep))
+        except KeyboardInterrupt:
+            path = sim.interrupted_before_run(scenario, output, "during start-up (reading and compiling the model)")
+            print(f"{scenario}: error[BGC602]: simulation interrupted during start-up"
+                  + (f"; an empty result marked interrupted was written to {path}" if path else ""), file=sys.stderr)
+            raise typer.Exit(130)
+        result, outcome = _run(sim, prep, quiet, timeout)
+        path = sim.write_marked(result, target, outcome)
+    prov = result.provenance
+    if outcome.status != "success":
+        print(f"{scenario}: error[BGC602]: simulation {outcome.status}: {outcome.message}", file=sys.stderr)
+        print(f"{scenario}: partial results up to t = {result.time[-1] if len(result.time) else prep.t_eval[0]:.6g} s "
+              f"written to {path} (marked unsuccessful)", file=sys.stderr)
+        raise typer.Exit(130 if outcome.status == "interrupted" else 4)
+    if not quiet:
+        line = (f"{path}: {len(result.time)} points, {len(result.signals)} signals, solver {prov['solver']} "
+                f"({prov['nfev']} rhs evaluations, {prov['wall_time']:.3g} s)")
+        print(line)
+        b = result.energy_balance
+        if b:
+            resets = f", event resets {b['reset']:.6g} J" if b.get("reset") else ""
+            print(f"energy balance: stored change {b['stored_change']:.6g} J, supplied {b['supplied']:.6g} J, "
+                  f"dissipated {b['dissipated']:.6g} J{resets}, residual {b['residual']:.3g} J "
+                  f"(relative {b['relative_residual']:.2g})")
+
+
+def _run(sim, prep, quiet: bool, timeout):
+    """run_prepared with a progress bar on a terminal."""
     show = not quiet and sys.stderr.isatty()
     progress_cb, bar = None, None
     if show:
@@ -34,27 +78,10 @@ def simulate(
         def progress_cb(t):
             bar.update(task, completed=t - t0, t=t)
     try:
-        from ..results import write_results
-        result, outcome = sim.run_prepared(prep, progress_cb)
+        return sim.run_prepared(prep, progress_cb, timeout)
     finally:
         if bar is not None:
             bar.stop()
-    path = write_results(result, output or sim.default_output(prep))
-    prov = result.provenance
-    if outcome.status != "success":
-        print(f"{scenario}: error[BGC602]: simulation {outcome.status}: {outcome.message}", file=sys.stderr)
-        print(f"{scenario}: partial results up to t = {result.time[-1] if len(result.time) else prep.t_eval[0]:.6g} s "
-              f"written to {path} (marked unsuccessful)", file=sys.stderr)
-        raise typer.Exit(130 if outcome.status == "interrupted" else 4)
-    if not quiet:
-        line = (f"{path}: {len(result.time)} points, {len(result.signals)} signals, solver {prov['solver']} "
-                f"({prov['nfev']} rhs evaluations, {prov['wall_time']:.3g} s)")
-        print(line)
-        b = result.energy_balance
-        if b:
-            print(f"energy balance: stored change {b['stored_change']:.6g} J, supplied {b['supplied']:.6g} J, "
-                  f"dissipated {b['dissipated']:.6g} J, residual {b['residual']:.3g} J "
-                  f"(relative {b['relative_residual']:.2g})")
 
 
 class EqFormat(str, Enum):
