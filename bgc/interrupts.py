@@ -8,7 +8,8 @@ at their own checkpoints; and while a result is being built or written (`deferre
 only sets the flag, so that the result is finished, marked interrupted, and written whole.
 
 `BGC_TEST_HOOK=phase:action` lets tests act at a named phase of a run (`hook`): action
-`interrupt` sends SIGINT to the process itself, `pause` touches `$BGC_TEST_HOOK_FILE`
+`interrupt` sends SIGINT to the process itself, `swallow` does so and catches the
+KeyboardInterrupt as a careless callee would, `pause` touches `$BGC_TEST_HOOK_FILE`
 and sleeps until interrupted (at most 60 s), so a test can send a real signal at that phase.
 """
 from __future__ import annotations
@@ -73,6 +74,12 @@ def hook(phase: str) -> None:
     if action == "interrupt":
         os.kill(os.getpid(), signal.SIGINT)
         time.sleep(0.05)  # let the handler run here, inside the phase
+    elif action == "swallow":  # code that catches KeyboardInterrupt (a finaliser, a broad except)
+        try:
+            os.kill(os.getpid(), signal.SIGINT)
+            time.sleep(0.05)
+        except KeyboardInterrupt:
+            pass
     elif action == "pause":
         marker = os.environ.get("BGC_TEST_HOOK_FILE")
         if marker:

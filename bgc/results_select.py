@@ -78,13 +78,15 @@ def build_signals(prep, outcome, audit: bool, hybrid=None):
     T = outcome.t
     X = outcome.y[:n]
     U = np.array([s.value(T) for s in prep.inputs]) if prep.inputs else np.zeros((0, len(T)))
+    d0 = getattr(mod, "DISCRETE_INITIAL", ())
     D = hybrid.discrete_on(T) if hybrid is not None else np.array(
-        [np.full(len(T), v) for v in getattr(mod, "DISCRETE_INITIAL", ())]).reshape(-1, len(T))
-    U = np.vstack([U.reshape(-1, len(T)), D]) if len(D) else U
+        [np.full(len(T), v) for v in d0]).reshape(len(d0), len(T))
+    U = np.vstack([U.reshape(len(prep.inputs), len(T)), D]) if len(D) else U
     p = prep.params
     values = mod.signals(T, X, U, p) if len(T) else {k: np.zeros(0) for k in mod.SIGNALS}
     energies = mod.energies(T, X, U, p) if len(T) else {k: np.zeros(0) for k in mod.ENERGIES}
-    powers = mod.powers(T, X, U, p) if len(T) and any(n.startswith("power.") for n in prep.record) else {}
+    powers = mod.powers(T, X, U, p) if len(T) and any(n.startswith("power.") for n in prep.record) else {
+        k: np.zeros(0) for k in (*mod.SOURCES, *mod.DISSIPATORS)}
     in_units = dict(zip(mod.INPUTS, mod.INPUT_UNITS))
     units = getattr(mod, "UNITS", {})
     out = []

@@ -12,6 +12,7 @@ import datetime as _dt
 import hashlib
 import json
 import math
+import os
 import sys
 import time as _time
 import warnings
@@ -212,6 +213,7 @@ def integrate_ode(fun, jac, t0, y0, t_eval, breakpoints, method="Radau", rtol=1e
         opts["jac"] = jac
     use_events = bool(hybrid and hybrid.events)
     st = {"k": 0, "t": float(t0), "solver": None, "phase": "starting the solver"}
+    hooked = bool(os.environ.get("BGC_TEST_HOOK"))
     y = np.asarray(y0, dtype=float)
 
     def count(solver):
@@ -302,6 +304,8 @@ def integrate_ode(fun, jac, t0, y0, t_eval, breakpoints, method="Radau", rtol=1e
                     g_old = hybrid.guards(t, solver.y)
                 continue
             st["phase"] = "a solver step"
+            if hooked:
+                interrupts.hook("step")
             msg = solver.step()
             out.steps += 1
             if interrupts.requested():
@@ -537,14 +541,23 @@ def run_prepared(prep: Prepared, progress=None, timeout: float | None = None):
     mod, sc = prep.module, prep.scenario
     audit = any(r.startswith(("energy.", "power.", "audit.")) for r in prep.record) and (
         len(mod.ENERGIES) + len(mod.SOURCES) + len(mod.DISSIPATORS) > 0)
-    hybrid = Hybrid(mod, prep.params, [s.scalar for s in prep.inputs], float(prep.t_eval[0]), float(prep.t_eval[-1]))
-    hybrid = hybrid if hybrid.active else None
     s = sc.solver
-    fun, jac = _functions(mod, prep.params, prep.inputs, audit, hybrid, s.method)
     y0 = np.concatenate([prep.x0, [0.0, 0.0]]) if audit else prep.x0
+    wall = _time.perf_counter()
+    hybrid = None
+    try:
+        interrupts.hook("schedule")
+        hybrid = Hybrid(mod, prep.params, [s.scalar for s in prep.inputs], float(prep.t_eval[0]),
+                        float(prep.t_eval[-1]))
+        hybrid = hybrid if hybrid.active else None
+        fun, jac = _functions(mod, prep.params, prep.inputs, audit, hybrid, s.method)
+    except KeyboardInterrupt:  # while scheduling the controller samples: nothing integrated yet
+        outcome = Outcome(prep.t_eval[:0], np.zeros((len(y0), 0)), "interrupted",
+                          "interrupted by the user at the start, while scheduling the controller samples",
+                          float(prep.t_eval[0]))
+        fun = None
     bps = sorted({b for s in prep.inputs for b in s.breakpoints})
     names = tuple(mod.STATES) + (("audit.supplied", "audit.dissipated") if audit else ())
-    wall = _time.perf_counter()
     # overflow and invalid operations are reported through the solver's failure (NaN/inf
     # check), not as numpy warnings that show lines of generated code
     with np.errstate(all="ignore"), warnings.catch_warnings():
@@ -553,8 +566,9 @@ def run_prepared(prep: Prepared, progress=None, timeout: float | None = None):
         # implicit blocks) keep them out of step-size control, or stiff runs crawl
         blind = audit and not hasattr(mod, "audit_jac")
         atol = np.concatenate([np.full(len(prep.x0), s.atol), [np.inf, np.inf]]) if blind else s.atol
-        outcome = integrate_ode(fun, jac, prep.t_eval[0], y0, prep.t_eval, bps, s.method, s.rtol, atol,
-                                s.max_step, s.first_step, progress, names, hybrid, timeout)
+        if fun is not None:
+            outcome = integrate_ode(fun, jac, prep.t_eval[0], y0, prep.t_eval, bps, s.method, s.rtol, atol,
+                                    s.max_step, s.first_step, progress, names, hybrid, timeout)
         wall = _time.perf_counter() - wall
         # what was computed is turned into signals whatever happens now: Ctrl-C only marks it
         with interrupts.deferred():

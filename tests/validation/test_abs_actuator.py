@@ -289,7 +289,12 @@ def test_energy_balance_closes(abs_stop, locked_stop, which):
     assert np.abs(residual[:i]).max() < 1e-6 * e0
     lo = 0.5 * b.m * b.v_stop ** 2
     hi = lo + 0.5 * b.J_w * (b.v_stop / b.r_w) ** 2
-    assert lo - 1e-6 * e0 <= -residual[-1] <= hi + 1e-6 * e0
+    # the stop event's reset is its own audit term (audit.reset): the residual closes over the
+    # whole run, and the energy the reset threw away lies between the two kinetic bounds
+    assert np.abs(residual).max() < 1e-6 * e0
+    removed = -r.signal("audit.reset").values[-1]
+    assert lo - 1e-6 * e0 <= removed <= hi + 1e-6 * e0
+    assert r.events["name"] == ["stop"] and r.events["energy_jump"][0] == pytest.approx(-removed, rel=1e-12)
     # the actuator by hand
     P = {n: r.signal(f"power.{n}").values for n in ("driver", "r_s", "r_lm", "brake", "tyre_body", "tyre_wheel")}
     np.testing.assert_allclose(P["driver"], r.signal("u_v").values * r.signal("l_a.f").values, rtol=1e-12, atol=1e-9)

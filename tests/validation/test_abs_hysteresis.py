@@ -194,7 +194,10 @@ def test_energy_balance_closes(abs_stop, locked_stop, which):
     assert stored[0] == pytest.approx(e0, rel=1e-12)
     residual = r.signal("audit.residual").values
     assert np.abs(residual[:i]).max() < 1e-6 * e0
-    removed = -residual[-1]
+    # the stop event's reset is its own audit term (audit.reset): the residual closes over the run
+    assert np.abs(residual).max() < 1e-6 * e0
+    removed = -r.signal("audit.reset").values[-1]
+    assert r.events["name"] == ["stop"] and r.events["time"][0] == pytest.approx(t[i], abs=2 * (t[1] - t[0]))
     lo = 0.5 * car.m * car.v_stop ** 2
     hi = lo + 0.5 * car.J_w * (car.v_stop / car.r_w) ** 2
     assert lo - 1e-6 * e0 <= removed <= hi + 1e-6 * e0

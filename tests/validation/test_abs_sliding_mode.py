@@ -363,7 +363,9 @@ def test_energy_balance_closes(smc_stop, bang_stop, which):
     i = int(np.argmax(r.signal("stopped").values > 0.5))
     assert np.abs(residual[:i]).max() < 1e-6 * e0
     lo = 0.5 * car.m * car.v_stop ** 2
-    assert lo - 1e-6 * e0 <= -residual[-1] <= lo + 0.5 * car.J_w * (car.v_stop / car.r_w) ** 2 + 1e-6 * e0
+    assert np.abs(residual).max() < 1e-6 * e0  # the stop's reset is its own term, audit.reset
+    removed = -r.signal("audit.reset").values[-1]
+    assert lo - 1e-6 * e0 <= removed <= lo + 0.5 * car.J_w * (car.v_stop / car.r_w) ** 2 + 1e-6 * e0
     t = r.time
     w_brake = trapezoid(r.signal("power.brake").values[:i], t[:i])
     w_tyre = -trapezoid(r.signal("power.tyre_body").values[:i] + r.signal("power.tyre_wheel").values[:i], t[:i])

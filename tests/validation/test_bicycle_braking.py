@@ -390,7 +390,10 @@ def test_energy_during_braking(abs_run, locked_run, which):
     dis = sig(r, "audit.dissipated")
     np.testing.assert_allclose(dis[i0:i1 + 1] - dis[i0], lost, rtol=0, atol=1e-5 * ke[i0])
     sup = sig(r, "audit.supplied")
-    assert np.all(sup[i0:] == sup[i0])
+    # the engine supplies nothing after braking: the supplied integral stays put, to the solver's
+    # tolerance (1e-9 of the kinetic energy, 0.16 mJ: the implicit solver's Newton iterations,
+    # with a Jacobian kept from before braking, move it by ~1e-6 J)
+    np.testing.assert_allclose(sup[i0:], sup[i0], rtol=0, atol=1e-9 * ke[i0])
     parts = {n: sig(r, "power." + n) for n in ("tyre_f", "tyre_r", "brake", "drag")}
     assert all(p.min() > -1e-6 for p in parts.values())               # tyres, brake and drag only dissipate
     tau = sig(r, "tau_b")

@@ -252,7 +252,8 @@ def test_energy_recovered_and_dissipated_add_up_to_the_kinetic_energy_lost(regen
     assert recovered == pytest.approx(39.22e3, rel=1e-3) and recovered / e0 == pytest.approx(0.355, abs=1e-3)
     for n, want in (("brake", 55.32e3), ("winding", 10.17e3), ("drag", 2.94e3), ("esr", 1.42e3), ("tyre", 1.37e3)):
         assert parts[n] == pytest.approx(want, rel=5e-3), n
-    removed = -sig(r, "audit.residual")[-1]
+    assert np.abs(sig(r, "audit.residual")).max() < 1e-6 * e0  # the stop's reset is audit.reset
+    removed = -sig(r, "audit.reset")[-1]
     assert 0.5 * car.m * car.v_stop ** 2 - 1e-6 * e0 <= removed <= 0.5 * (car.m + car.J_w / car.r_w ** 2) * car.v_stop ** 2 + 1e-6 * e0
     assert np.all(v[i:] == 0) and np.all(w[i:] == 0)
 

@@ -243,6 +243,7 @@ def test_energy_balance_closes(runs, which):
     assert np.abs(balance[:i]).max() < 1e-6 * e0
     gain = e_bat[-1] - e_bat[0]
     assert gain == pytest.approx({"transfer": 18.26e3, "no_transfer": 23.16e3}[which], rel=1e-3)
-    removed = -sig(r, "audit.residual")[-1]
+    assert np.abs(sig(r, "audit.residual")).max() < 1e-6 * e0  # the stop's reset is audit.reset
+    removed = -sig(r, "audit.reset")[-1]
     assert 0.5 * car.m_h * car.v_stop ** 2 - 1e-6 * e0 <= removed <= 0.5 * (car.m_h + car.J_w / car.r_w ** 2) * car.v_stop ** 2 + 1e-6 * e0
     assert np.all(v[i:] == 0) and np.all(w[i:] == 0)
