@@ -52,10 +52,12 @@ class _Counted:
 
 
 # --------------------------------------------------------------------------- the old loop, verbatim
-# (only its name changed, and METHODS[method] is wrapped to count solver constructions)
+# (only its name changed, it takes and ignores `timeout`, and METHODS[method] is wrapped to
+# count solver constructions)
 
 def baseline_integrate_ode(fun, jac, t0, y0, t_eval, breakpoints, method="Radau", rtol=1e-6, atol=1e-9,
-                  max_step=None, first_step=None, progress=None, names=(), hybrid: Hybrid | None = None) -> Outcome:
+                  max_step=None, first_step=None, progress=None, names=(), hybrid: Hybrid | None = None,
+                  timeout=None) -> Outcome:
     """Integrate dy/dt = fun(t, y) over t_eval, restarting at breakpoints, controller samples and events."""
     from scipy.optimize import brentq
     cls = _Counted(METHODS[method])

@@ -189,17 +189,20 @@ def integrate_ode(fun, jac, t0, y0, t_eval, breakpoints, method="Radau", rtol=1e
                   timeout: float | None = None) -> Outcome:
     """Integrate dy/dt = fun(t, y) over t_eval, stopping at breakpoints, controller samples and events.
 
-    A sample that changes no discrete value is no discontinuity: the solver goes on as it
-    was. A timeout (wall-clock seconds) ends the run with status 'timeout'; Ctrl-C with
-    status 'interrupted'; both keep every point computed so far.
+    Controller samples: while the samples change nothing, the solver steps over them and the
+    controllers read the state at each sample instant from the step's dense output; a sample
+    that changes a discrete value is a discontinuity of the right-hand side, so the solver
+    goes back to that instant (the rest of the step is discarded) and, until a sample changes
+    nothing again, every step ends on the next sample. Input breakpoints always end a step.
+    A timeout (wall-clock seconds) ends the run with status 'timeout'; Ctrl-C with status
+    'interrupted'; both keep every point computed so far.
     """
     from scipy.optimize import brentq
     from . import interrupts
     cls = METHODS[method]
     t_end = float(t_eval[-1])
-    samples = sorted(hybrid.samples) if hybrid else []
-    bps = {float(b) for b in breakpoints if t0 < b < t_end}
-    cuts = sorted(bps | {float(s) for s in samples if t0 < s < t_end}) + [t_end]
+    samples = [float(s) for s in sorted(hybrid.samples)] if hybrid else []
+    bps = sorted({float(b) for b in breakpoints if t0 < b < t_end}) + [t_end]
     Y = np.full((len(y0), len(t_eval)), np.nan)
     out = Outcome(t_eval, Y, "success", "the solver reached the end time")
     if len(y0) == 0:  # a model of signals only: nothing to integrate
@@ -212,7 +215,8 @@ def integrate_ode(fun, jac, t0, y0, t_eval, breakpoints, method="Radau", rtol=1e
     if method in IMPLICIT and jac is not None:
         opts["jac"] = jac
     use_events = bool(hybrid and hybrid.events)
-    st = {"k": 0, "t": float(t0), "solver": None, "phase": "starting the solver"}
+    st = {"k": 0, "t": float(t0), "solver": None, "phase": "starting the solver",
+          "si": 0, "bi": 0, "tracking": False}
     hooked = bool(os.environ.get("BGC_TEST_HOOK"))
     y = np.asarray(y0, dtype=float)
 
@@ -230,7 +234,8 @@ def integrate_ode(fun, jac, t0, y0, t_eval, breakpoints, method="Radau", rtol=1e
         out.t, out.y = t_eval[:k], Y[:, :k]
         return out
 
-    def fill(upto: float, solver, t_step: float, y_step):
+    def fill(upto: float, sol, t_step: float, y_step):
+        """Output points up to `upto`: the step's end where it is one, else the dense output."""
         k = st["k"]
         if k >= len(t_eval) or t_eval[k] > upto:
             return
@@ -238,10 +243,21 @@ def integrate_ode(fun, jac, t0, y0, t_eval, breakpoints, method="Radau", rtol=1e
         if j - k == 1 and t_eval[k] == t_step:
             Y[:, k] = y_step
         else:
-            Y[:, k:j] = solver(t_eval[k:j]) if callable(solver) else solver.dense_output()(t_eval[k:j])
+            Y[:, k:j] = sol()(t_eval[k:j])
             if t_eval[j - 1] == t_step:
                 Y[:, j - 1] = y_step
         st["k"] = j
+
+    def bound_after(t: float) -> float:
+        """Where the next step must end at the latest: the next breakpoint, and the next
+        sample too while samples change the discrete values."""
+        while st["bi"] < len(bps) - 1 and bps[st["bi"]] <= t:
+            st["bi"] += 1
+        b = bps[st["bi"]]
+        si = st["si"]
+        if st["tracking"] and si < len(samples) and samples[si] < b:
+            b = samples[si]
+        return b
 
     def build(t, y, bound, h=None, J=None):
         kw = dict(opts)
@@ -258,49 +274,55 @@ def integrate_ode(fun, jac, t0, y0, t_eval, breakpoints, method="Radau", rtol=1e
             solver.current_jac = False  # an old Jacobian: re-evaluate it if Newton struggles
         return solver
 
-    def last_step(solver) -> float:
-        return float(getattr(solver, "h_abs", 0.0) or abs(solver.t - (solver.t_old or solver.t)))
-
-    def go_on(solver, bound, changed: bool):
-        """The same solver continues to `bound`, or a new one if the change needs it."""
-        if changed and method not in ONE_STEP:
-            count(solver)
-            J = getattr(solver, "J", None)
-            return build(solver.t, solver.y, bound, h=last_step(solver), J=J)
+    def set_bound(solver, bound):
         solver.t_bound, solver.status = bound, "running"
         if method == "LSODA":  # ODEPACK reads its critical time from rwork[0] at every call
             solver._lsoda_solver._integrator.rwork[0] = bound
-        if changed:
-            solver.f = fun(solver.t, solver.y)
+
+    def resume(solver, t, y, bound, discontinuity: bool):
+        """Go on from (t, y) — the end of the last step or a point inside it — to `bound`.
+
+        The one-step methods continue in place (their step size, Jacobian and LU factors stay
+        valid; the stored derivative is evaluated again at a discontinuity); BDF and LSODA keep
+        a history that a discontinuity or going back invalidates: they restart there, with the
+        last step size (BDF also with the last Jacobian)."""
+        inside = t != solver.t
+        if (discontinuity or inside) and method not in ONE_STEP:
+            count(solver)
+            h = float(getattr(solver, "h_abs", 0.0) or abs(solver.t - (solver.t_old or solver.t)))
+            return build(t, y, bound, h=h, J=getattr(solver, "J", None))
+        if inside:
+            solver.t, solver.y = t, y
+            if hasattr(solver, "sol"):
+                solver.sol = None  # Radau: Newton starts from zero, not from the discarded step
+        set_bound(solver, bound)
+        if discontinuity or inside:
+            solver.f = fun(t, y)
             out.nfev += 1
         return solver
 
     try:
         st["phase"] = "a controller update"
-        if hybrid:
-            hybrid.sample(st["t"], y)
+        t = st["t"]
+        while st["si"] < len(samples) and samples[st["si"]] <= t:
+            if hybrid.sample(samples[st["si"]], y):
+                st["tracking"] = True
+            st["si"] += 1
         if t_eval[0] <= t0:
             Y[:, 0] = y0
             st["k"] = 1
-        ci = 0
-        while cuts[ci] <= st["t"]:
-            ci += 1
         st["phase"] = "starting the solver"
-        solver = st["solver"] = build(st["t"], y, cuts[ci])
-        g_old = hybrid.guards(st["t"], y) if use_events else None
+        solver = st["solver"] = build(t, y, bound_after(t))
+        g_old = hybrid.guards(t, y) if use_events else None
         while True:
             if solver.status == "finished":
-                t, y = solver.t, solver.y
-                st["t"] = t
-                ci += 1
-                st["phase"] = "a controller update"
-                changed = hybrid.sample(t, y) if hybrid else False
-                if ci >= len(cuts):
+                t = st["t"] = solver.t
+                if t >= t_end:
                     break
-                changed = changed or t in bps
                 st["phase"] = "restarting the solver"
-                solver = st["solver"] = go_on(solver, cuts[ci], changed)
-                if use_events and changed:
+                at_breakpoint = t in bps
+                solver = st["solver"] = resume(solver, t, solver.y, bound_after(t), at_breakpoint)
+                if use_events and at_breakpoint:
                     g_old = hybrid.guards(t, solver.y)
                 continue
             st["phase"] = "a solver step"
@@ -320,46 +342,80 @@ def integrate_ode(fun, jac, t0, y0, t_eval, breakpoints, method="Radau", rtol=1e
             if solver.status == "failed":
                 return finish("failed", f"the solver failed at t = {solver.t:.9g}: {msg}; "
                               f"state: {_describe(solver.y, names)}", solver.t)
+            t_hi, y_hi = solver.t, solver.y
+            dense = []
+
+            def sol(solver=solver, dense=dense):
+                if not dense:
+                    dense.append(solver.dense_output())
+                return dense[0]
+
+            # events: a guard that changed sign over the step is located on the dense output
+            roots = []
             if use_events:
                 st["phase"] = "an event"
-                g_new = hybrid.guards(solver.t, solver.y)
-                hit = hybrid.crossed(g_old, g_new)
-                if hit:
-                    # a guard changed sign over the step: locate the crossing on the dense output
-                    sol = solver.dense_output()
-                    lo, hi, roots = solver.t_old, solver.t, []
-                    for i in hit:
-                        gi = lambda s, i=i: hybrid.guards(s, sol(s))[i]  # noqa: E731
-                        a, b = g_old[i], g_new[i]
-                        te = brentq(gi, lo, hi, xtol=1e-14, rtol=4 * np.finfo(float).eps) \
-                            if a * b < 0 else hi
-                        roots.append((te, i))
-                    te = min(r[0] for r in roots)
-                    ye = sol(te)
-                    fill(te, sol, te, ye)
-                    fired = []
-                    for tr, i in sorted(roots):
-                        if tr <= te + 1e-12 * max(1.0, abs(te)):
-                            ye = hybrid.fire(i, te, ye)
-                            fired.append(i)
-                    if hybrid.n_events_fired > MAX_EVENTS:
-                        return finish("failed", f"more than {MAX_EVENTS} events (chattering?) by t = {te:.9g}", te)
-                    count(solver)
-                    st["solver"], st["t"] = None, te
-                    st["phase"] = "restarting the solver after an event"
-                    solver = st["solver"] = build(te, ye, cuts[ci])
-                    g_old = hybrid.guards(te, ye)
-                    # an event just fired: its guard sits on zero within root-finding precision;
-                    # it must leave zero before it can fire again (no re-triggering at one instant)
-                    for i in fired:
-                        d = hybrid.events[i][1]
-                        g_old[i] = abs(g_old[i]) if d > 0 else (-abs(g_old[i]) if d < 0 else 0.0)
-                    continue
+                g_new = hybrid.guards(t_hi, y_hi)
+                for i in hybrid.crossed(g_old, g_new):
+                    gi = lambda s, i=i: hybrid.guards(s, sol()(s))[i]  # noqa: E731
+                    te = brentq(gi, solver.t_old, t_hi, xtol=1e-14, rtol=4 * np.finfo(float).eps) \
+                        if g_old[i] * g_new[i] < 0 else t_hi
+                    roots.append((te, i))
+            t_stop = min(r[0] for r in roots) if roots else t_hi
+            # controller samples in the step, up to the first event
+            st["phase"] = "a controller update"
+            changed_at = None
+            # (a sample at an event's instant is taken after the event, by the next step)
+            while st["si"] < len(samples) and (samples[st["si"]] < t_stop or (
+                    not roots and samples[st["si"]] == t_stop)):
+                ts = samples[st["si"]]
+                ys = y_hi if ts == t_hi else sol()(ts)
+                st["si"] += 1
+                if hybrid.sample(ts, ys):
+                    changed_at = (ts, ys)
+                    break
+                st["tracking"] = False
+            if changed_at is not None:
+                # the right-hand side changes at ts: what the step computed after ts is void
+                ts, ys = changed_at
+                fill(ts, sol, ts, ys)
+                st["t"], st["tracking"] = ts, True
+                st["phase"] = "restarting the solver"
+                solver = st["solver"] = resume(solver, ts, ys, bound_after(ts), True)
+                if use_events:
+                    g_old = hybrid.guards(ts, ys)
+                if progress is not None:
+                    progress(ts)
+                continue
+            if roots:
+                te = t_stop
+                ye = sol()(te)
+                fill(te, sol, te, ye)
+                fired = []
+                for tr, i in sorted(roots):
+                    if tr <= te + 1e-12 * max(1.0, abs(te)):
+                        ye = hybrid.fire(i, te, ye)
+                        fired.append(i)
+                if hybrid.n_events_fired > MAX_EVENTS:
+                    return finish("failed", f"more than {MAX_EVENTS} events (chattering?) by t = {te:.9g}", te)
+                count(solver)
+                st["solver"], st["t"] = None, te
+                st["phase"] = "restarting the solver after an event"
+                solver = st["solver"] = build(te, ye, bound_after(te))
+                g_old = hybrid.guards(te, ye)
+                # an event just fired: its guard sits on zero within root-finding precision;
+                # it must leave zero before it can fire again (no re-triggering at one instant)
+                for i in fired:
+                    d = hybrid.events[i][1]
+                    g_old[i] = abs(g_old[i]) if d > 0 else (-abs(g_old[i]) if d < 0 else 0.0)
+                continue
+            if use_events:
                 g_old = g_new
-            fill(solver.t, solver, solver.t, solver.y)
-            st["t"] = solver.t
+            fill(t_hi, sol, t_hi, y_hi)
+            st["t"] = t_hi
+            if st["tracking"] is False and solver.t_bound < bps[st["bi"]] and solver.status == "running":
+                set_bound(solver, bound_after(t_hi))  # samples change nothing any more: step freely
             if progress is not None:
-                progress(solver.t)
+                progress(t_hi)
     except KeyboardInterrupt:
         t = st["solver"].t if st["solver"] is not None else st["t"]
         return finish("interrupted", f"interrupted by the user at t = {t:.9g} ({st['phase']})", t)
