@@ -45,6 +45,8 @@ class Outcome:
     nlu: int = 0
     steps: int = 0
     solvers: int = 0         # scipy solvers built (restarts + 1)
+    slide_steps: int = 0     # fixed steps taken while chattering on a discontinuity
+    slide_time: float = 0.0  # time integrated so
 
 
 def output_grid(t0: float, t1: float, dt: float | None, points: int | None) -> np.ndarray:
@@ -301,6 +303,76 @@ def integrate_ode(fun, jac, t0, y0, t_eval, breakpoints, method="Radau", rtol=1e
             out.nfev += 1
         return solver
 
+    def chattering(t, y) -> bool:
+        """Do the fields on the two sides of the point where the solver stalled point against
+        each other? (A tiny Euler step along f crosses the switching surface.)"""
+        fa = np.asarray(fun(t, y), float)
+        if not np.all(np.isfinite(fa)):
+            return False
+        w = 1.0 / (np.abs(y) * rtol + np.asarray(atol, float) * np.ones_like(y))
+        eps = 1e-9 * max(t_end - float(t0), 1e-300)
+        fb = np.asarray(fun(t, y + eps * fa), float)
+        out.nfev += 2
+        return float(np.dot(fa * w, fb * w)) < 0.0
+
+    def slide(solver):
+        """Chattering at a discontinuity of the right-hand side (a relay on a state): the
+        adaptive solver cannot step across a switching surface that both sides push the state
+        onto. Integrate a window with fixed explicit Euler steps of h_c instead: the state
+        chatters within about h_c·|f⁺ − f⁻| of the surface and its mean follows the Filippov
+        sliding motion (Euler time-stepping converges to it, first order in h_c). Returns the
+        (t, y) where the adaptive solver takes over again, or None if this is no chattering."""
+        t, y = float(solver.t), np.array(solver.y, dtype=float)
+        if not chattering(t, y):
+            return None
+        grid_dt = float(t_eval[1] - t_eval[0]) if len(t_eval) > 1 else t_end - float(t0)
+        h = min(grid_dt / 10.0, (t_end - float(t0)) * 1e-5, max_step or math.inf)
+        # the window grows while the adaptive solver keeps stalling soon after one (it costs
+        # thousands of evaluations to stall), and starts small again after a free stretch
+        free = t - st.get("slide_end", -math.inf)
+        st["window"] = 200 if free > st.get("window", 200) * h else min(4 * st["window"], 10 ** 7)
+        window_end = min(t + st["window"] * h, solver.t_bound,
+                         samples[st["si"]] if st["si"] < len(samples) else math.inf)
+        ts, ys = [t], [y]
+        g = hybrid.guards(t, y) if use_events else None
+        w = 1.0 / (np.abs(y) * rtol + np.asarray(atol, float) * np.ones_like(y))
+        first = None
+        while t < window_end:
+            hn = min(h, window_end - t)
+            dy = hn * np.asarray(fun(t, y), float)
+            size = float(np.max(np.abs(dy * w)))
+            first = size if first is None else first
+            if size > 1e6 * max(first, 1.0):  # explicit Euler unstable here (a stiff mode): no sliding
+                return None
+            y = y + dy
+            t = t + hn if window_end - t > hn else window_end
+            out.nfev += 1
+            out.slide_steps += 1
+            if not np.all(np.isfinite(y)):
+                return None
+            ts.append(t)
+            ys.append(y)
+            if use_events:
+                g_new = hybrid.guards(t, y)
+                if hybrid.crossed(g, g_new):
+                    break
+                g = g_new
+        out.slide_time += t - ts[0]
+        st["slide_end"] = t
+        T, Yw = np.array(ts), np.array(ys).T
+        k = st["k"]
+        if k < len(t_eval) and t_eval[k] <= t:
+            j = int(np.searchsorted(t_eval, t, side="right"))
+            Y[:, k:j] = np.array([np.interp(t_eval[k:j], T, row) for row in Yw])
+            st["k"] = j
+        if use_events and g is not None and hybrid.crossed(g, hybrid.guards(t, y)):
+            for i in hybrid.crossed(g, hybrid.guards(t, y)):
+                y = hybrid.fire(i, t, y)  # located to within one Euler step h_c
+        if st["si"] < len(samples) and samples[st["si"]] == t:
+            st["tracking"] = hybrid.sample(t, y) or st["tracking"]
+            st["si"] += 1
+        return t, y
+
     try:
         st["phase"] = "a controller update"
         t = st["t"]
@@ -340,8 +412,22 @@ def integrate_ode(fun, jac, t0, y0, t_eval, breakpoints, method="Radau", rtol=1e
                 return finish("failed", f"the solution became NaN/inf at t = {solver.t:.9g} in "
                               f"{', '.join(bad)}", solver.t)
             if solver.status == "failed":
-                return finish("failed", f"the solver failed at t = {solver.t:.9g}: {msg}; "
-                              f"state: {_describe(solver.y, names)}", solver.t)
+                st["phase"] = "sliding on a discontinuity"
+                try:
+                    slid = slide(solver) if msg and "step size" in msg else None
+                except _NUMERIC:  # the model fails near the stall point: no chattering, a failure
+                    slid = None
+                if slid is None:
+                    return finish("failed", f"the solver failed at t = {solver.t:.9g}: {msg}; "
+                                  f"state: {_describe(solver.y, names)}", solver.t)
+                count(solver)
+                t, y = st["t"], st["y"] = slid
+                st["solver"] = None
+                st["phase"] = "restarting the solver after sliding"
+                solver = st["solver"] = build(t, y, bound_after(t))
+                if use_events:
+                    g_old = hybrid.guards(t, y)
+                continue
             t_hi, y_hi = solver.t, solver.y
             dense = []
 
@@ -427,6 +513,10 @@ def integrate_ode(fun, jac, t0, y0, t_eval, breakpoints, method="Radau", rtol=1e
                 "a controller update": "a controller update failed at"}.get(st["phase"], f"{st['phase']} failed at")
         state = f"; state: {_describe(solver.y, names)}" if solver is not None and st["phase"] == "a solver step" else ""
         return finish("failed", f"{what} t = {t:.9g}: {type(exc).__name__}: {exc}{state}", t)
+    if out.slide_steps:
+        return finish("success", f"the solver reached the end time; chattering on a discontinuity of the "
+                      f"right-hand side, {out.slide_time:.6g} s were integrated by {out.slide_steps} fixed "
+                      f"steps (sliding, see docs/results.md)")
     return finish("success", "the solver reached the end time")
 
 
@@ -638,7 +728,7 @@ def run_prepared(prep: Prepared, progress=None, timeout: float | None = None):
         "scenario_sha256": prep.scenario_sha256, "solver": s.method, "rtol": s.rtol, "atol": s.atol,
         "max_step": s.max_step if s.max_step else math.inf,
         "nfev": outcome.nfev, "njev": outcome.njev, "nlu": outcome.nlu, "steps": outcome.steps,
-        "solvers": outcome.solvers,
+        "solvers": outcome.solvers, "sliding_time": outcome.slide_time,
         "success": outcome.status == "success", "status": outcome.status, "message": outcome.message,
         "t_failed": outcome.t_failed, "wall_time": wall,
         "created": _dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds"),

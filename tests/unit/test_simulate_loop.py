@@ -139,3 +139,43 @@ def test_event_resets_are_their_own_audit_term(tmp_path):
     # the audit quadrature at rtol 1e-10: below 1e-8 of the initial potential energy m g H0
     assert np.abs(r.signal("audit.residual").values).max() < 1e-8 * MASS * G * H0
     assert r.energy_balance["reset"] == pytest.approx(sum(jumps), rel=1e-7)
+
+
+RELAY = """\
+bgc: 1
+model: relay
+parameters:
+  C: {value: 1.0, unit: F, description: capacitance}
+  R: {value: 1.0, unit: ohm, description: resistance}
+elements:
+  src: {type: MSe, effort: "if_(C1.q >= 1, -2.0, 1.5)"}
+  j:   {type: "1"}
+  R1:  {type: R, resistance: R}
+  C1:  {type: C, capacitance: C}
+bonds: [src -> j, j -> R1, j -> C1]
+"""
+
+RELAY_RUN = """\
+bgc: 1
+scenario: relay_run
+model: relay.yaml
+initial: {C1.q: 0.0}
+time: {end: 5.0, dt: 0.01}
+record: [states]
+"""
+
+
+def test_a_relay_on_a_state_slides_on_its_switching_surface(tmp_path):
+    """dq/dt = (e − q/C)/R with e = 1.5 V below q = 1 C and −2 V above: both sides push q
+    onto q = 1, which it reaches at t = RC ln 3 (q = 1.5 (1 − e^{−t})) and on which it must
+    then stay (Filippov: the mean effort is q/C = 1 V). Without sliding the solver stops at
+    ln 3 ("step size less than spacing")."""
+    r = run(tmp_path, RELAY, RELAY_RUN, "relay")
+    assert r.provenance["success"] is True and r.time[-1] == 5.0
+    assert r.provenance["sliding_time"] > 3.5 and "chattering" in r.provenance["message"]
+    t, q = r.time, r.signal("C1.q").values
+    before = t < math.log(3)
+    np.testing.assert_allclose(q[before], 1.5 * (1 - np.exp(-t[before])), rtol=1e-5, atol=1e-8)
+    # the chatter band of fixed Euler steps h_c = 5e-5 s (dt/10 is 1e-3, (t_end − t0)·1e-5 is
+    # 5e-5): h_c·|f⁺ − f⁻| = 5e-5 · 3.5 = 1.75e-4 C
+    assert np.abs(q[t > math.log(3) + 0.01] - 1.0).max() < 1.75e-4
