@@ -12,6 +12,7 @@ import datetime as _dt
 import hashlib
 import json
 import math
+import os
 import sys
 import time as _time
 import warnings
@@ -44,6 +45,9 @@ class Outcome:
     njev: int = 0
     nlu: int = 0
     steps: int = 0
+    solvers: int = 0         # scipy solvers built (restarts + 1)
+    slide_steps: int = 0     # fixed steps taken while chattering on a discontinuity
+    slide_time: float = 0.0  # time integrated so
 
 
 def output_grid(t0: float, t1: float, dt: float | None, points: int | None) -> np.ndarray:
@@ -54,6 +58,18 @@ def output_grid(t0: float, t1: float, dt: float | None, points: int | None) -> n
             grid = np.append(grid, t1)
         return grid
     return np.linspace(t0, t1, points or DEFAULT_POINTS)
+
+
+@dataclass
+class FiredEvent:
+    """One event as it fired: the states and discrete values just before and after its reset."""
+    t: float
+    index: int
+    name: str
+    x_before: np.ndarray
+    d_before: tuple
+    x_after: np.ndarray
+    d_after: tuple
 
 
 class Hybrid:
@@ -84,6 +100,7 @@ class Hybrid:
                 if j > 10_000_000:
                     break
         self.n_events_fired = 0
+        self.fired: list[FiredEvent] = []
 
     @property
     def active(self) -> bool:
@@ -92,34 +109,41 @@ class Hybrid:
     def u(self, t):
         return [s(t) for s in self.scalars] + self.d
 
-    def sample(self, t: float, y) -> None:
+    def sample(self, t: float, y) -> bool:
+        """Run the controllers due at t; True if a discrete value changed (a discontinuity)."""
         due = self.samples.get(round(t, 12))
         if not due:
-            return
+            return False
         x, u = y[:self.n].tolist(), self.u(t)
         changes = {}
         for k in due:
             targets = self.mod.CONTROLLERS[k][3]
             changes.update(zip(targets, self.updates[k](t, x, u, self.p)))
-        self._apply(t, changes)
+        return self._apply(t, changes)
 
-    def _apply(self, t, changes: dict, y=None):
+    def _apply(self, t, changes: dict, y=None) -> bool:
+        before = tuple(self.d)
         for name, value in changes.items():
             if name in self.names:
                 self.d[self.names.index(name)] = float(value)
             elif y is not None and name in self.mod.STATES:
                 y[self.mod.STATES.index(name)] = float(value)
-        self.history.append((t, tuple(self.d)))
+        after = tuple(self.d)
+        if after != before or y is not None:
+            self.history.append((t, after))
+        return after != before
 
     def guards(self, t, y):
         return np.asarray(self.mod.event_guards(t, y[:self.n].tolist(), self.u(t), self.p), dtype=float)
 
     def fire(self, i: int, t: float, y) -> np.ndarray:
         y = np.array(y, dtype=float)
+        before, d_before = y[:self.n].copy(), tuple(self.d)
         targets = self.events[i][2]
         values = getattr(self.mod, f"event_{i}")(t, y[:self.n].tolist(), self.u(t), self.p)
         self._apply(t, dict(zip(targets, values)), y)
         self.n_events_fired += 1
+        self.fired.append(FiredEvent(t, i, self.events[i][0], before, d_before, y[:self.n].copy(), tuple(self.d)))
         return y
 
     def crossed(self, g_old, g_new) -> list[int]:
@@ -142,156 +166,358 @@ class Hybrid:
 
 
 MAX_EVENTS = 1_000_000
+# one-step methods: after a change of the right-hand side (a controller sample that changed a
+# discrete value, an input breakpoint) the same solver continues from the sample once its
+# stored derivative is refreshed; its step size, Jacobian and LU factors stay valid. The
+# multistep methods (BDF, LSODA) keep a history that the change invalidates: they restart,
+# with the last step size and (BDF) the last Jacobian.
+ONE_STEP = {"Radau", "RK45", "DOP853"}
+_NUMERIC = (ValueError, ZeroDivisionError, OverflowError, ArithmeticError, np.linalg.LinAlgError)
+
+
+def _cached_first(jac, J):
+    """A Jacobian callable that returns J at its first call (the solver's construction) and
+    evaluates afterwards: a restarted solver starts from the last Jacobian."""
+    first = [J]
+
+    def jac_once(t, y):
+        if first:
+            return first.pop()
+        return jac(t, y)
+    return jac_once
 
 
 def integrate_ode(fun, jac, t0, y0, t_eval, breakpoints, method="Radau", rtol=1e-6, atol=1e-9,
-                  max_step=None, first_step=None, progress=None, names=(), hybrid: Hybrid | None = None) -> Outcome:
-    """Integrate dy/dt = fun(t, y) over t_eval, restarting at breakpoints, controller samples and events."""
+                  max_step=None, first_step=None, progress=None, names=(), hybrid: Hybrid | None = None,
+                  timeout: float | None = None) -> Outcome:
+    """Integrate dy/dt = fun(t, y) over t_eval, stopping at breakpoints, controller samples and events.
+
+    Controller samples: while the samples change nothing, the solver steps over them and the
+    controllers read the state at each sample instant from the step's dense output; a sample
+    that changes a discrete value is a discontinuity of the right-hand side, so the solver
+    goes back to that instant (the rest of the step is discarded) and, until a sample changes
+    nothing again, every step ends on the next sample. Input breakpoints always end a step.
+    A timeout (wall-clock seconds) ends the run with status 'timeout'; Ctrl-C with status
+    'interrupted'; both keep every point computed so far.
+    """
     from scipy.optimize import brentq
+    from . import interrupts
     cls = METHODS[method]
     t_end = float(t_eval[-1])
-    samples = sorted(hybrid.samples) if hybrid else []
-    cuts = sorted({float(b) for b in list(breakpoints) + samples if t0 < b < t_end}) + [t_end]
+    samples = [float(s) for s in sorted(hybrid.samples)] if hybrid else []
+    bps = sorted({float(b) for b in breakpoints if t0 < b < t_end}) + [t_end]
     Y = np.full((len(y0), len(t_eval)), np.nan)
-    if len(y0) == 0:  # a model of signals only: nothing to integrate
-        return Outcome(t_eval, Y, "success", "no states: the outputs are algebraic")
-    k = 0
-    t, y = float(t0), np.asarray(y0, dtype=float)
-    if hybrid:
-        hybrid.sample(t, y)
-    if t_eval[0] <= t0:
-        Y[:, 0] = y0
-        k = 1
     out = Outcome(t_eval, Y, "success", "the solver reached the end time")
+    if len(y0) == 0:  # a model of signals only: nothing to integrate
+        out.message = "no states: the outputs are algebraic"
+        return out
+    deadline = _time.monotonic() + timeout if timeout else None
     opts = {"rtol": rtol, "atol": atol}
     if max_step:
         opts["max_step"] = max_step
     if method in IMPLICIT and jac is not None:
         opts["jac"] = jac
     use_events = bool(hybrid and hybrid.events)
-    solver = None
-    rearm: list[int] = []
+    st = {"k": 0, "t": float(t0), "solver": None, "phase": "starting the solver",
+          "si": 0, "bi": 0, "tracking": False}
+    hooked = bool(os.environ.get("BGC_TEST_HOOK"))
+    y = np.asarray(y0, dtype=float)
 
-    def count():
+    def count(solver):
         if solver is not None:
             out.nfev += solver.nfev
             out.njev += getattr(solver, "njev", 0)
             out.nlu += getattr(solver, "nlu", 0)
 
     def finish(status, message, t_fail=math.nan):
-        count()
+        count(st["solver"])
+        st["solver"] = None
+        k = st["k"]
         out.status, out.message, out.t_failed = status, message, t_fail
         out.t, out.y = t_eval[:k], Y[:, :k]
         return out
 
     def fill(upto: float, sol, t_step: float, y_step):
-        nonlocal k
+        """Output points up to `upto`: the step's end where it is one, else the dense output."""
+        k = st["k"]
+        if k >= len(t_eval) or t_eval[k] > upto:
+            return
         j = int(np.searchsorted(t_eval, upto, side="right"))
-        if j > k:
-            if t_step == t_eval[j - 1] and j - k == 1:
-                Y[:, k] = y_step
-            else:
-                Y[:, k:j] = sol(t_eval[k:j])
-                if t_eval[j - 1] == t_step:
-                    Y[:, j - 1] = y_step
-            k = j
+        if j - k == 1 and t_eval[k] == t_step:
+            Y[:, k] = y_step
+        else:
+            Y[:, k:j] = sol()(t_eval[k:j])
+            if t_eval[j - 1] == t_step:
+                Y[:, j - 1] = y_step
+        st["k"] = j
 
-    ci = 0
-    while ci < len(cuts):
-        seg_end = cuts[ci]
-        if seg_end <= t:
-            ci += 1
-            continue
+    def bound_after(t: float) -> float:
+        """Where the next step must end at the latest: the next breakpoint, and the next
+        sample too while samples change the discrete values."""
+        while st["bi"] < len(bps) - 1 and bps[st["bi"]] <= t:
+            st["bi"] += 1
+        b = bps[st["bi"]]
+        si = st["si"]
+        if st["tracking"] and si < len(samples) and samples[si] < b:
+            b = samples[si]
+        return b
+
+    def build(t, y, bound, h=None, J=None):
         kw = dict(opts)
-        if first_step:
-            kw["first_step"] = min(first_step, seg_end - t)
-        try:
-            solver = cls(fun, t, y, seg_end, **kw)
-            g_old = hybrid.guards(t, y) if use_events else None
-            if use_events and rearm:
-                # an event just fired: its guard sits on zero within root-finding precision;
-                # it must leave zero before it can fire again (no re-triggering at one instant)
-                for i in rearm:
-                    d = hybrid.events[i][1]
-                    g_old[i] = abs(g_old[i]) if d > 0 else (-abs(g_old[i]) if d < 0 else 0.0)
-                rearm = []
-        except (ValueError, ZeroDivisionError, OverflowError, ArithmeticError, np.linalg.LinAlgError) as exc:
-            solver = None
-            return finish("failed", f"cannot start the solver at t = {t:.9g}: {type(exc).__name__}: {exc}", t)
-        restarted = False
-        while solver.status == "running":
-            try:
-                msg = solver.step()
-            except KeyboardInterrupt:
-                return finish("interrupted", f"interrupted by the user at t = {solver.t:.9g}", solver.t)
-            except (ValueError, ZeroDivisionError, OverflowError, ArithmeticError, np.linalg.LinAlgError) as exc:
-                state = _describe(solver.y, names)
-                return finish("failed", f"evaluating the model failed near t = {solver.t:.9g}: "
-                              f"{type(exc).__name__}: {exc}; state: {state}", solver.t)
+        if h:
+            kw["first_step"] = min(h, bound - t)
+        elif first_step:
+            kw["first_step"] = min(first_step, bound - t)
+        if J is not None and "jac" in kw:
+            kw["jac"] = _cached_first(jac, J)
+        interrupts.hook("restart" if out.solvers else "start")
+        solver = cls(fun, t, y, bound, **kw)
+        out.solvers += 1
+        if J is not None and hasattr(solver, "current_jac"):
+            solver.current_jac = False  # an old Jacobian: re-evaluate it if Newton struggles
+        return solver
+
+    def set_bound(solver, bound):
+        solver.t_bound, solver.status = bound, "running"
+        if method == "LSODA":  # ODEPACK reads its critical time from rwork[0] at every call
+            solver._lsoda_solver._integrator.rwork[0] = bound
+
+    def resume(solver, t, y, bound, discontinuity: bool):
+        """Go on from (t, y) — the end of the last step or a point inside it — to `bound`.
+
+        The one-step methods continue in place (their step size, Jacobian and LU factors stay
+        valid; the stored derivative is evaluated again at a discontinuity); BDF and LSODA keep
+        a history that a discontinuity or going back invalidates: they restart there, with the
+        last step size (BDF also with the last Jacobian)."""
+        inside = t != solver.t
+        if (discontinuity or inside) and method not in ONE_STEP:
+            count(solver)
+            h = float(getattr(solver, "h_abs", 0.0) or abs(solver.t - (solver.t_old or solver.t)))
+            return build(t, y, bound, h=h, J=getattr(solver, "J", None))
+        if inside:
+            solver.t, solver.y = t, y
+            if hasattr(solver, "sol"):
+                solver.sol = None  # Radau: Newton starts from zero, not from the discarded step
+        set_bound(solver, bound)
+        if discontinuity or inside:
+            solver.f = fun(t, y)
+            out.nfev += 1
+        return solver
+
+    def chattering(t, y) -> bool:
+        """Do the fields on the two sides of the point where the solver stalled point against
+        each other? (A tiny Euler step along f crosses the switching surface.)"""
+        fa = np.asarray(fun(t, y), float)
+        if not np.all(np.isfinite(fa)):
+            return False
+        w = 1.0 / (np.abs(y) * rtol + np.asarray(atol, float) * np.ones_like(y))
+        eps = 1e-9 * max(t_end - float(t0), 1e-300)
+        fb = np.asarray(fun(t, y + eps * fa), float)
+        out.nfev += 2
+        return float(np.dot(fa * w, fb * w)) < 0.0
+
+    def slide(solver):
+        """Chattering at a discontinuity of the right-hand side (a relay on a state): the
+        adaptive solver cannot step across a switching surface that both sides push the state
+        onto. Integrate a window with fixed explicit Euler steps of h_c instead: the state
+        chatters within about h_c·|f⁺ − f⁻| of the surface and its mean follows the Filippov
+        sliding motion (Euler time-stepping converges to it, first order in h_c). Returns the
+        (t, y) where the adaptive solver takes over again, or None if this is no chattering."""
+        t, y = float(solver.t), np.array(solver.y, dtype=float)
+        if not chattering(t, y):
+            return None
+        grid_dt = float(t_eval[1] - t_eval[0]) if len(t_eval) > 1 else t_end - float(t0)
+        h = min(grid_dt / 10.0, (t_end - float(t0)) * 1e-5, max_step or math.inf)
+        # the window grows while the adaptive solver keeps stalling soon after one (it costs
+        # thousands of evaluations to stall), and starts small again after a free stretch
+        free = t - st.get("slide_end", -math.inf)
+        st["window"] = 200 if free > st.get("window", 200) * h else min(4 * st["window"], 10 ** 7)
+        window_end = min(t + st["window"] * h, solver.t_bound,
+                         samples[st["si"]] if st["si"] < len(samples) else math.inf)
+        ts, ys = [t], [y]
+        g = hybrid.guards(t, y) if use_events else None
+        w = 1.0 / (np.abs(y) * rtol + np.asarray(atol, float) * np.ones_like(y))
+        first = None
+        while t < window_end:
+            hn = min(h, window_end - t)
+            dy = hn * np.asarray(fun(t, y), float)
+            size = float(np.max(np.abs(dy * w)))
+            first = size if first is None else first
+            if size > 1e6 * max(first, 1.0):  # explicit Euler unstable here (a stiff mode): no sliding
+                return None
+            y = y + dy
+            t = t + hn if window_end - t > hn else window_end
+            out.nfev += 1
+            out.slide_steps += 1
+            if not np.all(np.isfinite(y)):
+                return None
+            ts.append(t)
+            ys.append(y)
+            if use_events:
+                g_new = hybrid.guards(t, y)
+                if hybrid.crossed(g, g_new):
+                    break
+                g = g_new
+        out.slide_time += t - ts[0]
+        st["slide_end"] = t
+        T, Yw = np.array(ts), np.array(ys).T
+        k = st["k"]
+        if k < len(t_eval) and t_eval[k] <= t:
+            j = int(np.searchsorted(t_eval, t, side="right"))
+            Y[:, k:j] = np.array([np.interp(t_eval[k:j], T, row) for row in Yw])
+            st["k"] = j
+        if use_events and g is not None and hybrid.crossed(g, hybrid.guards(t, y)):
+            for i in hybrid.crossed(g, hybrid.guards(t, y)):
+                y = hybrid.fire(i, t, y)  # located to within one Euler step h_c
+        if st["si"] < len(samples) and samples[st["si"]] == t:
+            st["tracking"] = hybrid.sample(t, y) or st["tracking"]
+            st["si"] += 1
+        return t, y
+
+    try:
+        st["phase"] = "a controller update"
+        t = st["t"]
+        while st["si"] < len(samples) and samples[st["si"]] <= t:
+            if hybrid.sample(samples[st["si"]], y):
+                st["tracking"] = True
+            st["si"] += 1
+        if t_eval[0] <= t0:
+            Y[:, 0] = y0
+            st["k"] = 1
+        st["phase"] = "starting the solver"
+        solver = st["solver"] = build(t, y, bound_after(t))
+        g_old = hybrid.guards(t, y) if use_events else None
+        while True:
+            if solver.status == "finished":
+                t = st["t"] = solver.t
+                if t >= t_end:
+                    break
+                st["phase"] = "restarting the solver"
+                at_breakpoint = t in bps
+                solver = st["solver"] = resume(solver, t, solver.y, bound_after(t), at_breakpoint)
+                if use_events and at_breakpoint:
+                    g_old = hybrid.guards(t, solver.y)
+                continue
+            st["phase"] = "a solver step"
+            if hooked:
+                interrupts.hook("step")
+            msg = solver.step()
             out.steps += 1
-            if not np.all(np.isfinite(solver.y)):
+            if interrupts.requested():
+                raise KeyboardInterrupt  # a KeyboardInterrupt lost inside a callback
+            if deadline is not None and _time.monotonic() > deadline:
+                return finish("timeout", f"the wall-clock timeout of {timeout:g} s ran out at t = {solver.t:.9g}",
+                              solver.t)
+            if not math.isfinite(float(np.sum(solver.y))) and not np.all(np.isfinite(solver.y)):
                 bad = [names[i] if i < len(names) else f"y[{i}]" for i in np.flatnonzero(~np.isfinite(solver.y))]
                 return finish("failed", f"the solution became NaN/inf at t = {solver.t:.9g} in "
                               f"{', '.join(bad)}", solver.t)
             if solver.status == "failed":
-                return finish("failed", f"the solver failed at t = {solver.t:.9g}: {msg}; "
-                              f"state: {_describe(solver.y, names)}", solver.t)
-            if use_events:
+                st["phase"] = "sliding on a discontinuity"
                 try:
-                    g_new = hybrid.guards(solver.t, solver.y)
-                    # a step can span two crossings of a guard: look inside it too
-                    sol = solver.dense_output()
-                    lo, hi, g_lo, hit = solver.t_old, solver.t, g_old, []
-                    for ts in list(np.linspace(solver.t_old, solver.t, 5)[1:-1]) + [solver.t]:
-                        g_mid = g_new if ts == solver.t else hybrid.guards(ts, sol(ts))
-                        hit = hybrid.crossed(g_lo, g_mid)
-                        if hit:
-                            hi = ts
-                            break
-                        lo, g_lo = ts, g_mid
-                    if hit:
-                        roots = []
-                        for i in hit:
-                            gi = lambda s, i=i: hybrid.guards(s, sol(s))[i]  # noqa: E731
-                            a, b = gi(lo), gi(hi)
-                            te = brentq(gi, lo, hi, xtol=1e-14, rtol=4 * np.finfo(float).eps) \
-                                if a * b < 0 else hi
-                            roots.append((te, i))
-                        te = min(r[0] for r in roots)
-                        ye = sol(te)
-                        fill(te, sol, te, ye)
-                        fired = []
-                        for tr, i in sorted(roots):
-                            if tr <= te + 1e-12 * max(1.0, abs(te)):
-                                ye = hybrid.fire(i, te, ye)
-                                fired.append(i)
-                        if hybrid.n_events_fired > MAX_EVENTS:
-                            return finish("failed", f"more than {MAX_EVENTS} events (chattering?) by t = {te:.9g}", te)
-                        count()
-                        solver = None
-                        t, y = te, ye
-                        rearm = fired
-                        restarted = True
-                        break
-                    g_old = g_new
-                except (ValueError, ZeroDivisionError, OverflowError, ArithmeticError) as exc:
-                    return finish("failed", f"evaluating an event near t = {solver.t:.9g} failed: "
-                                  f"{type(exc).__name__}: {exc}", solver.t)
-            fill(solver.t, solver.dense_output() if k < len(t_eval) and t_eval[min(k, len(t_eval) - 1)] <= solver.t
-                 else None, solver.t, solver.y)
+                    slid = slide(solver) if msg and "step size" in msg else None
+                except _NUMERIC:  # the model fails near the stall point: no chattering, a failure
+                    slid = None
+                if slid is None:
+                    return finish("failed", f"the solver failed at t = {solver.t:.9g}: {msg}; "
+                                  f"state: {_describe(solver.y, names)}", solver.t)
+                count(solver)
+                t, y = st["t"], st["y"] = slid
+                st["solver"] = None
+                st["phase"] = "restarting the solver after sliding"
+                solver = st["solver"] = build(t, y, bound_after(t))
+                if use_events:
+                    g_old = hybrid.guards(t, y)
+                continue
+            t_hi, y_hi = solver.t, solver.y
+            dense = []
+
+            def sol(solver=solver, dense=dense):
+                if not dense:
+                    dense.append(solver.dense_output())
+                return dense[0]
+
+            # events: a guard that changed sign over the step is located on the dense output
+            roots = []
+            if use_events:
+                st["phase"] = "an event"
+                g_new = hybrid.guards(t_hi, y_hi)
+                for i in hybrid.crossed(g_old, g_new):
+                    gi = lambda s, i=i: hybrid.guards(s, sol()(s))[i]  # noqa: E731
+                    te = brentq(gi, solver.t_old, t_hi, xtol=1e-14, rtol=4 * np.finfo(float).eps) \
+                        if g_old[i] * g_new[i] < 0 else t_hi
+                    roots.append((te, i))
+            t_stop = min(r[0] for r in roots) if roots else t_hi
+            # controller samples in the step, up to the first event
+            st["phase"] = "a controller update"
+            changed_at = None
+            # (a sample at an event's instant is taken after the event, by the next step)
+            while st["si"] < len(samples) and (samples[st["si"]] < t_stop or (
+                    not roots and samples[st["si"]] == t_stop)):
+                ts = samples[st["si"]]
+                ys = y_hi if ts == t_hi else sol()(ts)
+                st["si"] += 1
+                if hybrid.sample(ts, ys):
+                    changed_at = (ts, ys)
+                    break
+                st["tracking"] = False
+            if changed_at is not None:
+                # the right-hand side changes at ts: what the step computed after ts is void
+                ts, ys = changed_at
+                fill(ts, sol, ts, ys)
+                st["t"], st["tracking"] = ts, True
+                st["phase"] = "restarting the solver"
+                solver = st["solver"] = resume(solver, ts, ys, bound_after(ts), True)
+                if use_events:
+                    g_old = hybrid.guards(ts, ys)
+                if progress is not None:
+                    progress(ts)
+                continue
+            if roots:
+                te = t_stop
+                ye = sol()(te)
+                fill(te, sol, te, ye)
+                fired = []
+                for tr, i in sorted(roots):
+                    if tr <= te + 1e-12 * max(1.0, abs(te)):
+                        ye = hybrid.fire(i, te, ye)
+                        fired.append(i)
+                if hybrid.n_events_fired > MAX_EVENTS:
+                    return finish("failed", f"more than {MAX_EVENTS} events (chattering?) by t = {te:.9g}", te)
+                count(solver)
+                st["solver"], st["t"] = None, te
+                st["phase"] = "restarting the solver after an event"
+                solver = st["solver"] = build(te, ye, bound_after(te))
+                g_old = hybrid.guards(te, ye)
+                # an event just fired: its guard sits on zero within root-finding precision;
+                # it must leave zero before it can fire again (no re-triggering at one instant)
+                for i in fired:
+                    d = hybrid.events[i][1]
+                    g_old[i] = abs(g_old[i]) if d > 0 else (-abs(g_old[i]) if d < 0 else 0.0)
+                continue
+            if use_events:
+                g_old = g_new
+            fill(t_hi, sol, t_hi, y_hi)
+            st["t"] = t_hi
+            if st["tracking"] is False and solver.t_bound < bps[st["bi"]] and solver.status == "running":
+                set_bound(solver, bound_after(t_hi))  # samples change nothing any more: step freely
             if progress is not None:
-                progress(solver.t)
-        if restarted:
-            continue
-        count()
-        t, y = solver.t, solver.y
-        solver = None
-        if hybrid:
-            try:
-                hybrid.sample(t, y)
-            except (ValueError, ZeroDivisionError, OverflowError, ArithmeticError) as exc:
-                return finish("failed", f"a controller update at t = {t:.9g} failed: {type(exc).__name__}: {exc}", t)
-        ci += 1
+                progress(t_hi)
+    except KeyboardInterrupt:
+        t = st["solver"].t if st["solver"] is not None else st["t"]
+        return finish("interrupted", f"interrupted by the user at t = {t:.9g} ({st['phase']})", t)
+    except _NUMERIC as exc:
+        solver = st["solver"]
+        t = solver.t if solver is not None else st["t"]
+        what = {"a solver step": "evaluating the model failed near",
+                "an event": "evaluating an event failed near",
+                "a controller update": "a controller update failed at"}.get(st["phase"], f"{st['phase']} failed at")
+        state = f"; state: {_describe(solver.y, names)}" if solver is not None and st["phase"] == "a solver step" else ""
+        return finish("failed", f"{what} t = {t:.9g}: {type(exc).__name__}: {exc}{state}", t)
+    if out.slide_steps:
+        return finish("success", f"the solver reached the end time; chattering on a discontinuity of the "
+                      f"right-hand side, {out.slide_time:.6g} s were integrated by {out.slide_steps} fixed "
+                      f"steps (sliding, see docs/results.md)")
     return finish("success", "the solver reached the end time")
 
 
@@ -508,21 +734,44 @@ def make_functions(mod, params, inputs, audit: bool, hybrid: Hybrid | None = Non
     return fun, (jac if getattr(mod, "HAS_JACOBIAN", True) else None)
 
 
-def run_prepared(prep: Prepared, progress=None):
-    """Integrate a prepared scenario; returns (SimulationResult, Outcome)."""
+def _functions(mod, params, inputs, audit, hybrid, method):
+    """make_functions, told the solver method when it takes it (sparse or dense Jacobian)."""
+    import inspect
+    if "method" in inspect.signature(make_functions).parameters:
+        return make_functions(mod, params, inputs, audit, hybrid, method=method)
+    return make_functions(mod, params, inputs, audit, hybrid)
+
+
+def run_prepared(prep: Prepared, progress=None, timeout: float | None = None):
+    """Integrate a prepared scenario; returns (SimulationResult, Outcome).
+
+    `timeout`: wall-clock seconds for the integration; when they run out the result holds
+    what was computed, with status 'timeout'. Ctrl-C gives status 'interrupted', wherever it
+    lands (see bgc.interrupts): the signals are then still built from what was computed.
+    """
+    from . import interrupts
     from .results import SimulationResult
     from .results_select import build_signals
     mod, sc = prep.module, prep.scenario
     audit = any(r.startswith(("energy.", "power.", "audit.")) for r in prep.record) and (
         len(mod.ENERGIES) + len(mod.SOURCES) + len(mod.DISSIPATORS) > 0)
-    hybrid = Hybrid(mod, prep.params, [s.scalar for s in prep.inputs], float(prep.t_eval[0]), float(prep.t_eval[-1]))
-    hybrid = hybrid if hybrid.active else None
-    fun, jac = make_functions(mod, prep.params, prep.inputs, audit, hybrid)
+    s = sc.solver
     y0 = np.concatenate([prep.x0, [0.0, 0.0]]) if audit else prep.x0
+    wall = _time.perf_counter()
+    hybrid = None
+    try:
+        interrupts.hook("schedule")
+        hybrid = Hybrid(mod, prep.params, [s.scalar for s in prep.inputs], float(prep.t_eval[0]),
+                        float(prep.t_eval[-1]))
+        hybrid = hybrid if hybrid.active else None
+        fun, jac = _functions(mod, prep.params, prep.inputs, audit, hybrid, s.method)
+    except KeyboardInterrupt:  # while scheduling the controller samples: nothing integrated yet
+        outcome = Outcome(prep.t_eval[:0], np.zeros((len(y0), 0)), "interrupted",
+                          "interrupted by the user at the start, while scheduling the controller samples",
+                          float(prep.t_eval[0]))
+        fun = None
     bps = sorted({b for s in prep.inputs for b in s.breakpoints})
     names = tuple(mod.STATES) + (("audit.supplied", "audit.dissipated") if audit else ())
-    s = sc.solver
-    wall = _time.perf_counter()
     # overflow and invalid operations are reported through the solver's failure (NaN/inf
     # check), not as numpy warnings that show lines of generated code
     with np.errstate(all="ignore"), warnings.catch_warnings():
@@ -531,26 +780,94 @@ def run_prepared(prep: Prepared, progress=None):
         # implicit blocks) keep them out of step-size control, or stiff runs crawl
         blind = audit and not hasattr(mod, "audit_jac")
         atol = np.concatenate([np.full(len(prep.x0), s.atol), [np.inf, np.inf]]) if blind else s.atol
-        outcome = integrate_ode(fun, jac, prep.t_eval[0], y0, prep.t_eval, bps, s.method, s.rtol, atol,
-                                s.max_step, s.first_step, progress, names, hybrid)
+        if fun is not None:
+            outcome = integrate_ode(fun, jac, prep.t_eval[0], y0, prep.t_eval, bps, s.method, s.rtol, atol,
+                                    s.max_step, s.first_step, progress, names, hybrid, timeout)
         wall = _time.perf_counter() - wall
-        signals, balance = build_signals(prep, outcome, audit, hybrid)
+        # what was computed is turned into signals whatever happens now: Ctrl-C only marks it
+        with interrupts.deferred():
+            interrupts.hook("signals")
+            signals, balance, events = build_signals(prep, outcome, audit, hybrid)
+    if interrupts.requested() and outcome.status == "success":
+        mark_interrupted(outcome, "while building the signals")
     prov = {
         "bgc_version": __version__, "model": mod.MODEL, "model_file": str(prep.model_path),
         "model_sha256": prep.model_sha256, "scenario": sc.scenario, "scenario_file": str(prep.scenario_path),
         "scenario_sha256": prep.scenario_sha256, "solver": s.method, "rtol": s.rtol, "atol": s.atol,
         "max_step": s.max_step if s.max_step else math.inf,
         "nfev": outcome.nfev, "njev": outcome.njev, "nlu": outcome.nlu, "steps": outcome.steps,
+        "solvers": outcome.solvers, "sliding_time": outcome.slide_time,
         "success": outcome.status == "success", "status": outcome.status, "message": outcome.message,
         "t_failed": outcome.t_failed, "wall_time": wall,
         "created": _dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds"),
     }
+    if events is not None:
+        prov["events_fired"] = len(events["time"])
     units = dict(zip(mod.PARAMETERS, mod.PARAMETER_UNITS))
     result = SimulationResult(
         time=outcome.t.copy(), signals=signals,
         parameters={k: (v, units.get(k, "")) for k, v in zip(mod.PARAMETERS, prep.params)},
-        inputs={s.name: s.description for s in prep.inputs}, provenance=prov, energy_balance=balance)
+        inputs={s.name: s.description for s in prep.inputs}, provenance=prov, energy_balance=balance,
+        events=events)
     return result, outcome
+
+
+def mark_interrupted(outcome: Outcome, when: str) -> None:
+    """A run that had finished but was interrupted afterwards: complete, yet marked."""
+    outcome.status = "interrupted"
+    outcome.message = f"interrupted by the user {when}, after the solver had reached the end time"
+
+
+def mark_result_interrupted(result, when: str) -> None:
+    prov = result.provenance
+    prov.update(success=False, status="interrupted",
+                message=f"interrupted by the user {when}" + (
+                    ", after the solver had reached the end time" if prov.get("status") == "success" else
+                    f"; before that: {prov.get('message', '')}"))
+
+
+def write_marked(result, path: Path, outcome: Outcome | None = None) -> Path:
+    """Write `result`; a Ctrl-C during the write is held until the file is whole, then the
+    file is written again marked interrupted (and so is `outcome`)."""
+    from . import interrupts
+    from .results import write_results
+    with interrupts.deferred():
+        before = interrupts.requested()
+        interrupts.hook("write")
+        path = write_results(result, path)
+        if interrupts.requested() and not before and result.provenance.get("status") == "success":
+            mark_result_interrupted(result, "while writing the results")
+            if outcome is not None:
+                outcome.status, outcome.message = "interrupted", result.provenance["message"]
+            path = write_results(result, path)
+    return path
+
+
+def interrupted_before_run(scenario_path, output, when: str) -> Path | None:
+    """Ctrl-C before the integration started (start-up, compiling the model): an empty
+    results file marked interrupted, where the run would have written its results."""
+    from . import interrupts
+    from .results import SimulationResult, write_results
+    with interrupts.deferred():
+        target = Path(output) if output is not None else None
+        sc = None
+        if target is None:
+            try:
+                sc, _, _ = load_scenario(Path(scenario_path))
+            except (OSError, ValueError):
+                sc = None
+            if sc is None:
+                return None
+            target = Path(sc.output) if sc.output else Path("outputs") / f"{sc.scenario}.h5"
+        prov = {"bgc_version": __version__, "scenario_file": str(scenario_path),
+                "scenario": getattr(sc, "scenario", "") or "", "success": False, "status": "interrupted",
+                "message": f"interrupted by the user {when}; nothing was integrated",
+                "created": _dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds")}
+        result = SimulationResult(time=np.zeros(0), signals=[], parameters={}, inputs={}, provenance=prov)
+        try:
+            return write_results(result, target)
+        except (OSError, ValueError):
+            return None
 
 
 def default_output(prep: Prepared) -> Path:
@@ -559,17 +876,33 @@ def default_output(prep: Prepared) -> Path:
     return Path("outputs") / f"{prep.scenario.scenario}.h5"
 
 
-def simulate(scenario_path, overrides=None, t_end=None, output=None, progress=None, write=True):
+def output_path(path) -> Path:
+    """`path` checked for writing before a run (UsageError saying why, exit 2)."""
+    from .results import check_output_path
+    try:
+        return check_output_path(path)
+    except ValueError as exc:
+        raise UsageError(f"-o/--output: {exc}") from None
+
+
+def simulate(scenario_path, overrides=None, t_end=None, output=None, progress=None, write=True,
+             timeout: float | None = None):
     """Run a scenario and write its results; returns (SimulationResult, path or None).
 
-    Raises SimulationError (with `.result`, already written) when the solver fails.
+    `timeout`: wall-clock seconds for the integration (status 'timeout' when they run out).
+    Raises SimulationError (with `.result`, already written) when the solver fails, times
+    out or is interrupted (Ctrl-C).
     """
-    from .results import write_results
-    prep = prepare(scenario_path, overrides, t_end)
-    result, outcome = run_prepared(prep, progress)
-    path = None
-    if write:
-        path = write_results(result, Path(output) if output else default_output(prep))
+    from . import interrupts
+    if timeout is not None and not (timeout > 0 and math.isfinite(timeout)):
+        raise UsageError(f"timeout must be a positive number of seconds, got {timeout}")
+    target = output_path(output) if write and output is not None else None
+    with interrupts.handled():
+        prep = prepare(scenario_path, overrides, t_end)
+        if write and target is None:
+            target = output_path(default_output(prep))
+        result, outcome = run_prepared(prep, progress, timeout)
+        path = write_marked(result, target, outcome) if write else None
     if outcome.status != "success":
         raise SimulationError(outcome.message + (f"; partial results written to {path}" if path else ""), result)
     return result, path
