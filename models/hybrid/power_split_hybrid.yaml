@@ -37,7 +37,7 @@
 # transaxle), so engine, MG1 and vehicle are independent inertias and the PSD's constraint
 # is kept exactly: the massless carrier's speed follows from the sun and ring speeds
 # (Eq. 6.94 holds by construction). The tyre slip is left out on purpose: the cycle asks
-# for at most 1.7 m/s² (slip ≲ 1 %), and the slip mode's millisecond time constant would
+# for at most 1.56 m/s² (slip ≲ 1 %), and the slip mode's millisecond time constant would
 # dominate the cost of a 200 s run. The differential's two rigid paths to the vehicle form a
 # small linear algebraic loop, solved symbolically.
 #
