@@ -89,9 +89,9 @@ def check_energy_audit(r):
     (engine shaft) and dissipated energy, computed alongside the states, close with the stored
     energies computed here from the states: shaft work = Δkinetic + Δbattery + Δother stored +
     losses to 1e-6 of the shaft work (the solver's rtol). (3) The trapezoidal quadrature of the
-    recorded shaft power on the 50 ms grid agrees with bgc's integral to 1e-4, and the quadrature
+    recorded shaft power on the 25 ms grid agrees with bgc's integral to 1e-4, and the quadrature
     of the losses to 2e-2: after each command the currents settle within 0.25 ms
-    (L/(R + k_c)), which the 50 ms grid does not resolve (measured 6e-6 and 1e-2)."""
+    (L/(R + k_c)), which the output grid does not resolve."""
     e = energy_terms(r)
     for name, power in e["losses"].items():
         got = sig(r, f"power.{name}")
@@ -129,15 +129,23 @@ def check_tracking(r, tol):
     return err.max()
 
 
+def mid_sample(r):
+    """Output times halfway between controller samples (the grid has 25 ms, the ECU 50 ms):
+    there the currents have long settled to the commands of the last sample."""
+    t = r.time
+    return ~np.isclose(t / T_C, np.round(t / T_C), rtol=0, atol=1e-9)
+
+
 def check_rules(r):
     p = par(r)
     t = r.time
+    mid = mid_sample(r)
     on, v = sig(r, "on"), sig(r, "car.f")
     tm, brk = sig(r, "tau_m"), sig(r, "tau_brk")
     # regeneration: on the decelerations (cycle speed falling by more than 0.5 m/s², engine
     # off) MG2 brakes (negative torque) and the battery charges
     a_ref = np.gradient(sig(r, "v_ref"), t)
-    braking = (a_ref < -0.5) & (v > 2 * p["v_fade"]) & (on < 0.5)
+    braking = (a_ref < -0.5) & (v > 2 * p["v_fade"]) & (on < 0.5) & mid
     assert braking.sum() > 20
     assert np.all(tm[braking] < 0)
     assert np.all(sig(r, "pack.r_i.f")[braking] > 0)          # charging current
@@ -147,18 +155,18 @@ def check_rules(r):
     # changed for 0.5 s, MG1 holds the engine speed within 5 % of the reference (the PI loop
     # settles in about 0.4 s, 2/ω_n with ω_n = 5 rad/s)
     w_ref = sig(r, "w_e_ref")
-    held = np.array([k >= 10 and np.ptp(w_ref[k - 10:k + 1]) == 0 for k in range(len(t))])
-    steady_on = (on > 0.5) & (np.convolve(on, np.ones(40), mode="full")[: len(on)] >= 40) & held
+    held = np.array([k >= 20 and np.ptp(w_ref[k - 20:k + 1]) == 0 for k in range(len(t))])
+    steady_on = (on > 0.5) & (np.convolve(on, np.ones(80), mode="full")[: len(on)] >= 80) & held
     assert steady_on.sum() > 10
     np.testing.assert_allclose(sig(r, "engine.f")[steady_on], sig(r, "w_e_ref")[steady_on], rtol=0.05)
     assert np.all(sig(r, "engine.f")[on < 0.5] < p["w_idle"] + 50)      # off: brought down
-    # the machines deliver their commands (the inverters' current loop): one sample after a
-    # command (the value recorded at a sample is the new command, the current is continuous)
+    # the machines deliver their held commands (the inverters' current loop), at mid-sample
     # within 8 N·m (MG1) and 4 N·m (MG2). The error comes from the bus voltage drifting from
     # the held V_hold during a sample, which the loop gain k_c only partly rejects; it is
-    # largest while MG1 spins the engine up (measured 6.6 and 3.0 N·m).
+    # largest while MG1 spins the engine up.
     for real, cmd, tol in (("tau_g", "tau_g_cmd", 8.0), ("tau_m", "tau_m_cmd", 4.0)):
-        err = np.abs(sig(r, real)[1:] - sig(r, cmd)[:-1])
+        err = np.abs(sig(r, real) - sig(r, cmd))[mid]
+        print(f"{real}: largest deviation from the command {err.max():.2f} N*m")
         assert err.max() < tol, (real, err.max())
     # feasible inverter modulation
     assert np.abs(sig(r, "d_1")).max() < 1.0 and np.abs(sig(r, "d_2")).max() < 1.0
