@@ -150,7 +150,7 @@ instances:
   pack: {model: ../lib/battery.yaml, parameters: {V_0: 201.6, C_b: 1160.7, R_i: 0.3}}
 signals:
   eng_lag:    {type: lag, input: tau_e_cmd, tau: tau_eng, description: "engine torque: first-order response to the command [N*m]"}
-  fuel_power: {type: function, expr: "(max(eng_lag, 0) + tau_0*on)*max(engine.f, 0)/e_W", description: "fuel power, Willans line [W]"}
+  fuel_power: {type: function, expr: "(max(eng_lag, 0) + tau_0*eng_on)*max(engine.f, 0)/e_W", description: "fuel power, Willans line [W]"}
   fuel_energy: {type: integrator, input: fuel_power, description: "fuel energy burned since the start [J]"}
   V_bus:      {type: function, expr: "boost.in.e", description: "DC bus voltage [V]"}
   tau_g:      {type: function, expr: "-K_1*gy_1.out.f", description: "MG1 torque on its shaft (driving sense) [N*m]"}
@@ -162,12 +162,12 @@ signals:
   F_dem:      {type: function, expr: "m_v*((v_ref - v_prev)/T_c + k_pv*e_v + k_iv*i_v_new) + F_road", description: "tractive force demand [N]"}
   T_dem:      {type: function, expr: "if_(stopped > 0.5, 0, F_dem*r_w)", description: "wheel torque demand (both wheels) [N*m]"}
   P_req:      {type: function, expr: "T_dem*car.f/r_w + k_soc*(SOC_t - pack.soc)", description: "power request to the engine [W]"}
-  on_new:     {type: function, expr: "if_(T_dem <= 0 or stopped > 0.5, 0, if_(pack.soc < SOC_low, 1, if_(on > 0.5, if_(P_req < P_off and t - t_on > T_min_on, 0, 1), if_(P_req > P_on, 1, 0))))", description: engine on/off decision}
+  on_new:     {type: function, expr: "if_(T_dem <= 0 or stopped > 0.5, 0, if_(pack.soc < SOC_low, 1, if_(eng_on > 0.5, if_(P_req < P_off and t - t_on > T_min_on, 0, 1), if_(P_req > P_on, 1, 0))))", description: engine on/off decision}
   P_e_new:    {type: function, expr: "on_new*min(max(P_req, P_e_min), P_e_max)", description: "engine power on the operating line [W]"}
   w_ref_new:  {type: function, expr: "if_(on_new > 0.5, min(max(P_e_new/tau_line, w_idle), w_e_max), 0)", description: "engine speed reference [rad/s]"}
   tau_e_new:  {type: function, expr: "if_(on_new > 0.5 and engine.f > 0.8*w_idle, min(P_e_new/max(w_ref_new, w_idle), T_e_max), 0)", description: "engine torque command [N*m]"}
-  t_on_new:   {type: function, expr: "if_(on_new > 0.5 and on < 0.5, t, t_on)", description: engine start time}
-  i_e_new:    {type: function, expr: "if_(on_new > 0.5 and on > 0.5, min(max(i_e + (w_ref_new - engine.f)*T_c, -i_e_max), i_e_max), 0)", description: "engine-speed PI integral (reset at start and while off)"}
+  t_on_new:   {type: function, expr: "if_(on_new > 0.5 and eng_on < 0.5, t, t_on)", description: engine start time}
+  i_e_new:    {type: function, expr: "if_(on_new > 0.5 and eng_on > 0.5, min(max(i_e + (w_ref_new - engine.f)*T_c, -i_e_max), i_e_max), 0)", description: "engine-speed PI integral (reset at start and while off)"}
   tau_g_new:  {type: function, expr: "min(max(-psd.N_s/(psd.N_s + psd.N_r)*eng_lag + kp_e*(w_ref_new - engine.f) + ki_e*i_e_new, -T_g_max), T_g_max)", description: "MG1 torque command [N*m]"}
   W_regen:    {type: function, expr: "min(max((SOC_hi - pack.soc)/(SOC_hi - SOC_knee), 0), 1)*min(max(car.f/v_fade, 0), 1)", description: regeneration weight (SOC and speed)}
   T_ring_e:   {type: function, expr: "psd.N_r/(psd.N_s + psd.N_r)*eng_lag", description: "engine torque reaching the ring (lossless PSD) [N*m]"}
@@ -178,7 +178,7 @@ signals:
   d_1:        {type: function, expr: "(K_1*mg1.f + R_1*tau_g_cmd/K_1 + k_c*(l_1.f + tau_g_cmd/K_1))/Vb_hold", description: "MG1 inverter modulation ratio (current loop: armature current -> -tau_g_cmd/K_1)"}
   d_2:        {type: function, expr: "(K_2*gy_2.in.f + R_2*tau_m_cmd/K_2 + k_c*(l_2.f + tau_m_cmd/K_2))/Vb_hold", description: "MG2 inverter modulation ratio (current loop: armature current -> -tau_m_cmd/K_2)"}
 discrete:
-  on:        {initial: 0, unit: "1", description: engine on}
+  eng_on:    {initial: 0, unit: "1", description: engine on}
   i_v:       {initial: 0, unit: m, description: driver PI integral}
   i_e:       {initial: 0, unit: rad, description: engine-speed PI integral}
   v_prev:    {initial: 0, unit: m/s, description: cycle speed at the previous sample}
@@ -192,7 +192,7 @@ discrete:
 controllers:
   ecu:
     period: 0.05
-    update: {on: on_new, i_v: i_v_new, i_e: i_e_new, v_prev: v_ref, tau_e_cmd: tau_e_new, w_e_ref: w_ref_new,
+    update: {eng_on: on_new, i_v: i_v_new, i_e: i_e_new, v_prev: v_ref, tau_e_cmd: tau_e_new, w_e_ref: w_ref_new,
              tau_g_cmd: tau_g_new, tau_m_cmd: tau_m_new, tau_brk: brk_new, Vb_hold: V_bus, t_on: t_on_new}
     description: rule-based energy management, driver PI and inverter commands every 50 ms
 elements:

@@ -140,7 +140,7 @@ def check_rules(r):
     p = par(r)
     t = r.time
     mid = mid_sample(r)
-    on, v = sig(r, "on"), sig(r, "car.f")
+    on, v = sig(r, "eng_on"), sig(r, "car.f")
     tm, brk = sig(r, "tau_m"), sig(r, "tau_brk")
     # regeneration: on the decelerations (cycle speed falling by more than 0.5 m/s², engine
     # off) MG2 brakes (negative torque) and the battery charges

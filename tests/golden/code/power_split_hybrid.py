@@ -22,7 +22,7 @@
 #     x[8]  fuel_energy.x        state 'x' of integrator signal 'fuel_energy'
 # Input vector u (inputs, then discrete variables):
 #     u[0]  v_ref                [m/s] cycle speed (driver's target)
-#     u[1]  on                   discrete, initial 0.0
+#     u[1]  eng_on               discrete, initial 0.0
 #     u[2]  i_v                  discrete, initial 0.0
 #     u[3]  i_e                  discrete, initial 0.0
 #     u[4]  v_prev               discrete, initial 0.0
@@ -107,14 +107,14 @@ import math
 import numpy
 
 MODEL = 'power_split_hybrid'
-MODEL_SHA256 = '9ba954167784a2c7ec977c8382c6f293c22b60555c76b4f99cf3afb516c34b8a'
+MODEL_SHA256 = '857c21c7ec949b6abd0223b735ad91589bb785efd3a45399b37b02d593dac1b6'
 BGC_VERSION = '0.1.0'
 CODEGEN_VERSION = 2
 STATES = ('engine.p', 'damper.q', 'mg1.p', 'l_1.p', 'l_2.p', 'car.p', 'pack.cell.q', 'eng_lag.y', 'fuel_energy.x')
 STATE_DESCRIPTIONS = ("momentum (∫ effort) of I 'engine'", "displacement (∫ flow) of C 'damper'", "momentum (∫ effort) of I 'mg1'", "momentum (∫ effort) of I 'l_1'", "momentum (∫ effort) of I 'l_2'", "momentum (∫ effort) of I 'car'", "displacement (∫ flow) of C 'pack.cell'", "state 'y' of lag signal 'eng_lag'", "state 'x' of integrator signal 'fuel_energy'")
 INITIAL = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
 INPUTS = ('v_ref',)
-DISCRETE = ('on', 'i_v', 'i_e', 'v_prev', 'tau_e_cmd', 'w_e_ref', 'tau_g_cmd', 'Vb_hold', 't_on', 'tau_m_cmd', 'tau_brk')
+DISCRETE = ('eng_on', 'i_v', 'i_e', 'v_prev', 'tau_e_cmd', 'w_e_ref', 'tau_g_cmd', 'Vb_hold', 't_on', 'tau_m_cmd', 'tau_brk')
 DISCRETE_INITIAL = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 650.0, -100.0, 0.0, 0.0)
 PARAMETERS = ('m_v', 'g', 'r_w', 'J_w', 'c_a', 'f_r', 'v_eps', 'w_eps', 'i_fd', 'k_red', 'J_e', 'K_d', 'R_d', 'b_e', 'J_g', 'J_m', 'K_1', 'R_1', 'L_1', 'K_2', 'R_2', 'L_2', 'k_boost', 'T_e_max', 'P_e_max', 'tau_eng', 'e_W', 'tau_0', 'tau_line', 'w_idle', 'w_e_max', 'P_on', 'P_off', 'P_e_min', 'SOC_t', 'SOC_low', 'SOC_knee', 'SOC_hi', 'k_soc', 'T_g_max', 'T_m_max', 'P_m_max', 'v_fade', 'v_hold', 'T_hold', 'k_pv', 'k_iv', 'i_v_max', 'kp_e', 'ki_e', 'i_e_max', 'T_min_on', 'k_c', 'T_c', 'psd.N_s', 'psd.N_r', 'diff.r_1', 'diff.r_2', 'diff.T_lsd', 'diff.w_th', 'diff.w_eps', 'pack.V_0', 'pack.Q_max', 'pack.C_b', 'pack.R_i', 'pack.SOC_0')
 PARAMETER_DEFAULTS = (1460.0, 9.81, 0.317, 0.9, 0.33, 0.009, 0.05, 0.05, 3.267, 2.636, 0.18, 1000.0, 5.0, 0.02, 0.025, 0.035, 0.5, 0.05, 0.0005, 0.4, 0.03, 0.0005, 3.224, 142.0, 60000.0, 0.15, 0.4, 14.3, 110.0, 105.0, 545.0, 12000.0, 6000.0, 8000.0, 0.6, 0.45, 0.75, 0.8, 50000.0, 80.0, 207.0, 60000.0, 1.5, 0.3, 600.0, 1.5, 0.5, 2.0, 1.3, 3.3, 20.0, 5.0, 2.0, 0.05, 30.0, 78.0, 1.0, 1.0, 0.0, 2.0, 0.5, 201.6, 23400.0, 1160.7, 0.3, 0.6)
@@ -139,7 +139,7 @@ def _sign(v):
 def rhs(t, x, u, p):
     """State derivatives dx/dt; x, u, p are sequences of floats in the orders above."""
     engine__p, damper__q, mg1__p, l_1__p, l_2__p, car__p, pack__cell__q, eng_lag__y, _ = x
-    _, on, _, _, _, tau_e_cmd, _, tau_g_cmd, Vb_hold, _, tau_m_cmd, tau_brk = u
+    _, eng_on, _, _, _, tau_e_cmd, _, tau_g_cmd, Vb_hold, _, tau_m_cmd, tau_brk = u
     m_v, g, r_w, J_w, c_a, f_r, v_eps, w_eps, i_fd, k_red, J_e, K_d, R_d, b_e, J_g, J_m, K_1, R_1, L_1, K_2, R_2, L_2, k_boost, _, _, tau_eng, e_W, tau_0, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, k_c, _, psd__N_s, psd__N_r, diff__r_1, diff__r_2, diff__T_lsd, diff__w_th, diff__w_eps, pack__V_0, _, pack__C_b, pack__R_i, _ = p
     engine__f = engine__p/J_e
     eng_drag__e = b_e*engine__f
@@ -203,14 +203,14 @@ def rhs(t, x, u, p):
     aero__e = c_a*car__f*abs(car__f)
     roll__e = f_r*g*m_v*math.tanh(car__f/v_eps)
     b37__e = tyre_1__out__e + tyre_2__out__e - aero__e - roll__e
-    fuel_power = (on*tau_0 + max(0, eng_lag__y))*max(0, engine__f)/e_W
+    fuel_power = (eng_on*tau_0 + max(0, eng_lag__y))*max(0, engine__f)/e_W
     return numpy.array([b2__e, b6__f, b10__e, b15__e, b21__e, b37__e, boost__out__f, (tau_e_cmd - eng_lag__y)/tau_eng, fuel_power])
 
 
 def jac(t, x, u, p):
     """Jacobian ∂(dx/dt)/∂x, derived symbolically."""
     engine__p, _, mg1__p, l_1__p, l_2__p, car__p, pack__cell__q, eng_lag__y, _ = x
-    _, on, _, _, _, _, _, tau_g_cmd, Vb_hold, _, tau_m_cmd, tau_brk = u
+    _, eng_on, _, _, _, _, _, tau_g_cmd, Vb_hold, _, tau_m_cmd, tau_brk = u
     m_v, g, r_w, J_w, c_a, f_r, v_eps, w_eps, i_fd, k_red, J_e, K_d, R_d, b_e, J_g, J_m, K_1, R_1, L_1, K_2, R_2, L_2, k_boost, _, _, tau_eng, e_W, tau_0, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, k_c, _, psd__N_s, psd__N_r, diff__r_1, diff__r_2, diff__T_lsd, diff__w_th, diff__w_eps, pack__V_0, _, pack__C_b, pack__R_i, _ = p
     _J = numpy.zeros((9, 9))
     _J[0, 0] = -R_d/J_e - b_e/J_e
@@ -246,7 +246,7 @@ def jac(t, x, u, p):
     _J[6, 4] = k_boost*((k_c*(l_2__p/L_2 + tau_m_cmd/K_2) + R_2*tau_m_cmd/K_2 + K_2*i_fd*k_red*(car__p*diff__r_1/(r_w*(diff__r_1 + diff__r_2)*(m_v + 2*J_w/r_w**2 + J_m*i_fd**2*k_red**2/r_w**2)) + car__p*diff__r_2/(r_w*(diff__r_1 + diff__r_2)*(m_v + 2*J_w/r_w**2 + J_m*i_fd**2*k_red**2/r_w**2))))/(L_2*Vb_hold) + k_c*l_2__p/(L_2**2*Vb_hold))
     _J[6, 5] = K_2*i_fd*k_boost*k_red*l_2__p*(diff__r_1/(r_w*(diff__r_1 + diff__r_2)*(m_v + 2*J_w/r_w**2 + J_m*i_fd**2*k_red**2/r_w**2)) + diff__r_2/(r_w*(diff__r_1 + diff__r_2)*(m_v + 2*J_w/r_w**2 + J_m*i_fd**2*k_red**2/r_w**2)))/(L_2*Vb_hold)
     _J[7, 7] = -1/tau_eng
-    _J[8, 0] = (on*tau_0 + max(0, eng_lag__y))*((0) if (engine__p/J_e <= 0) else (1/J_e))/e_W
+    _J[8, 0] = (eng_on*tau_0 + max(0, eng_lag__y))*((0) if (engine__p/J_e <= 0) else (1/J_e))/e_W
     _J[8, 7] = max(0, engine__p/J_e)*((0) if (eng_lag__y <= 0) else (1))/e_W
     return _J
 
@@ -260,7 +260,7 @@ def signals(t, _X, _U, p):
     _X = numpy.asarray(_X, dtype=float).reshape(9, -1)
     _U = numpy.asarray(_U, dtype=float).reshape(12, -1)
     engine__p, damper__q, mg1__p, l_1__p, l_2__p, car__p, pack__cell__q, eng_lag__y, fuel_energy__x = _X
-    v_ref, on, i_v, i_e, v_prev, tau_e_cmd, w_e_ref, tau_g_cmd, Vb_hold, t_on, tau_m_cmd, tau_brk = _U
+    v_ref, eng_on, i_v, i_e, v_prev, tau_e_cmd, w_e_ref, tau_g_cmd, Vb_hold, t_on, tau_m_cmd, tau_brk = _U
     m_v, g, r_w, J_w, c_a, f_r, v_eps, w_eps, i_fd, k_red, J_e, K_d, R_d, b_e, J_g, J_m, K_1, R_1, L_1, K_2, R_2, L_2, k_boost, T_e_max, P_e_max, tau_eng, e_W, tau_0, tau_line, w_idle, w_e_max, P_on, P_off, P_e_min, SOC_t, SOC_low, SOC_knee, SOC_hi, k_soc, T_g_max, T_m_max, P_m_max, v_fade, v_hold, T_hold, k_pv, k_iv, i_v_max, kp_e, ki_e, i_e_max, T_min_on, k_c, T_c, psd__N_s, psd__N_r, diff__r_1, diff__r_2, diff__T_lsd, diff__w_th, diff__w_eps, pack__V_0, pack__Q_max, pack__C_b, pack__R_i, pack__SOC_0 = p
     _full = numpy.ones_like(t)
     engine__f = engine__p/J_e
@@ -325,7 +325,7 @@ def signals(t, _X, _U, p):
     aero__e = c_a*car__f*abs(car__f)
     roll__e = f_r*g*m_v*numpy.tanh(car__f/v_eps)
     b37__e = tyre_1__out__e + tyre_2__out__e - aero__e - roll__e
-    fuel_power = (on*tau_0 + functools.reduce(numpy.maximum, [0, eng_lag__y]))*functools.reduce(numpy.maximum, [0, engine__f])/e_W
+    fuel_power = (eng_on*tau_0 + functools.reduce(numpy.maximum, [0, eng_lag__y]))*functools.reduce(numpy.maximum, [0, engine__f])/e_W
     tau_g = -K_1*l_1__f
     tau_m = -K_2*l_2__f
     e_v = v_ref - car__f
@@ -336,12 +336,12 @@ def signals(t, _X, _U, p):
     T_dem = numpy.select([numpy.greater(stopped, 0.5),True], [0,F_dem*r_w], default=numpy.nan)
     pack__soc = pack__SOC_0 + pack__cell__q/pack__Q_max
     P_req = k_soc*(SOC_t - pack__soc) + T_dem*car__f/r_w
-    on_new = numpy.select([numpy.logical_or.reduce((numpy.greater(stopped, 0.5),numpy.less_equal(T_dem, 0))),True], [0,numpy.select([numpy.greater(SOC_low, pack__soc),True], [1,numpy.select([numpy.greater(on, 0.5),True], [numpy.select([numpy.logical_and.reduce((numpy.greater(P_off, P_req),numpy.less(T_min_on, t - t_on))),True], [0,1], default=numpy.nan),numpy.select([numpy.less(P_on, P_req),True], [1,0], default=numpy.nan)], default=numpy.nan)], default=numpy.nan)], default=numpy.nan)
+    on_new = numpy.select([numpy.logical_or.reduce((numpy.greater(stopped, 0.5),numpy.less_equal(T_dem, 0))),True], [0,numpy.select([numpy.greater(SOC_low, pack__soc),True], [1,numpy.select([numpy.greater(eng_on, 0.5),True], [numpy.select([numpy.logical_and.reduce((numpy.greater(P_off, P_req),numpy.less(T_min_on, t - t_on))),True], [0,1], default=numpy.nan),numpy.select([numpy.less(P_on, P_req),True], [1,0], default=numpy.nan)], default=numpy.nan)], default=numpy.nan)], default=numpy.nan)
     P_e_new = on_new*functools.reduce(numpy.minimum, [P_e_max, functools.reduce(numpy.maximum, [P_e_min, P_req])])
     w_ref_new = numpy.select([numpy.greater(on_new, 0.5),True], [functools.reduce(numpy.minimum, [w_e_max, functools.reduce(numpy.maximum, [w_idle, P_e_new/tau_line])]),0], default=numpy.nan)
     tau_e_new = numpy.select([numpy.logical_and.reduce((numpy.greater(on_new, 0.5),numpy.greater(engine__f, 0.8*w_idle))),True], [functools.reduce(numpy.minimum, [T_e_max, P_e_new/functools.reduce(numpy.maximum, [w_idle, w_ref_new])]),0], default=numpy.nan)
-    t_on_new = numpy.select([numpy.logical_and.reduce((numpy.greater(on_new, 0.5),numpy.less(on, 0.5))),True], [t,t_on], default=numpy.nan)
-    i_e_new = numpy.select([numpy.logical_and.reduce((numpy.greater(on, 0.5),numpy.greater(on_new, 0.5))),True], [functools.reduce(numpy.minimum, [i_e_max, functools.reduce(numpy.maximum, [-i_e_max, i_e + T_c*(w_ref_new - engine__f)])]),0], default=numpy.nan)
+    t_on_new = numpy.select([numpy.logical_and.reduce((numpy.greater(on_new, 0.5),numpy.less(eng_on, 0.5))),True], [t,t_on], default=numpy.nan)
+    i_e_new = numpy.select([numpy.logical_and.reduce((numpy.greater(eng_on, 0.5),numpy.greater(on_new, 0.5))),True], [functools.reduce(numpy.minimum, [i_e_max, functools.reduce(numpy.maximum, [-i_e_max, i_e + T_c*(w_ref_new - engine__f)])]),0], default=numpy.nan)
     tau_g_new = functools.reduce(numpy.minimum, [T_g_max, functools.reduce(numpy.maximum, [-T_g_max, i_e_new*ki_e + kp_e*(w_ref_new - engine__f) - eng_lag__y*psd__N_s/(psd__N_r + psd__N_s)])])
     W_regen = functools.reduce(numpy.minimum, [1, functools.reduce(numpy.maximum, [0, car__f/v_fade])])*functools.reduce(numpy.minimum, [1, functools.reduce(numpy.maximum, [0, (SOC_hi - pack__soc)/(SOC_hi - SOC_knee)])])
     T_ring_e = eng_lag__y*psd__N_r/(psd__N_r + psd__N_s)
@@ -617,7 +617,7 @@ def powers(t, _X, _U, p):
     _X = numpy.asarray(_X, dtype=float).reshape(9, -1)
     _U = numpy.asarray(_U, dtype=float).reshape(12, -1)
     engine__p, damper__q, mg1__p, l_1__p, l_2__p, car__p, pack__cell__q, eng_lag__y, fuel_energy__x = _X
-    v_ref, on, i_v, i_e, v_prev, tau_e_cmd, w_e_ref, tau_g_cmd, Vb_hold, t_on, tau_m_cmd, tau_brk = _U
+    v_ref, eng_on, i_v, i_e, v_prev, tau_e_cmd, w_e_ref, tau_g_cmd, Vb_hold, t_on, tau_m_cmd, tau_brk = _U
     m_v, g, r_w, J_w, c_a, f_r, v_eps, w_eps, i_fd, k_red, J_e, K_d, R_d, b_e, J_g, J_m, K_1, R_1, L_1, K_2, R_2, L_2, k_boost, T_e_max, P_e_max, tau_eng, e_W, tau_0, tau_line, w_idle, w_e_max, P_on, P_off, P_e_min, SOC_t, SOC_low, SOC_knee, SOC_hi, k_soc, T_g_max, T_m_max, P_m_max, v_fade, v_hold, T_hold, k_pv, k_iv, i_v_max, kp_e, ki_e, i_e_max, T_min_on, k_c, T_c, psd__N_s, psd__N_r, diff__r_1, diff__r_2, diff__T_lsd, diff__w_th, diff__w_eps, pack__V_0, pack__Q_max, pack__C_b, pack__R_i, pack__SOC_0 = p
     _full = numpy.ones_like(t)
     engine__f = engine__p/J_e
@@ -724,15 +724,15 @@ def audit_powers(t, x, u, p):
 
 
 
-CONTROLLERS = (('ecu', 0.05, 0.0, ('on', 'i_v', 'i_e', 'v_prev', 'tau_e_cmd', 'w_e_ref', 'tau_g_cmd', 'tau_m_cmd', 'tau_brk', 'Vb_hold', 't_on')),)
+CONTROLLERS = (('ecu', 0.05, 0.0, ('eng_on', 'i_v', 'i_e', 'v_prev', 'tau_e_cmd', 'w_e_ref', 'tau_g_cmd', 'tau_m_cmd', 'tau_brk', 'Vb_hold', 't_on')),)
 EVENTS = ()
 
 
 
 def update_0(t, x, u, p):
-    """Controller 'ecu': new values of on, i_v, i_e, v_prev, tau_e_cmd, w_e_ref, tau_g_cmd, tau_m_cmd, tau_brk, Vb_hold, t_on."""
+    """Controller 'ecu': new values of eng_on, i_v, i_e, v_prev, tau_e_cmd, w_e_ref, tau_g_cmd, tau_m_cmd, tau_brk, Vb_hold, t_on."""
     engine__p, _, mg1__p, l_1__p, l_2__p, car__p, pack__cell__q, eng_lag__y, _ = x
-    v_ref, on, i_v, i_e, v_prev, _, _, tau_g_cmd, Vb_hold, t_on, tau_m_cmd, _ = u
+    v_ref, eng_on, i_v, i_e, v_prev, _, _, tau_g_cmd, Vb_hold, t_on, tau_m_cmd, _ = u
     m_v, g, r_w, J_w, c_a, f_r, v_eps, _, i_fd, k_red, J_e, _, _, _, J_g, J_m, K_1, R_1, L_1, K_2, R_2, L_2, k_boost, T_e_max, P_e_max, _, _, _, tau_line, w_idle, w_e_max, P_on, P_off, P_e_min, SOC_t, SOC_low, SOC_knee, SOC_hi, k_soc, T_g_max, T_m_max, P_m_max, v_fade, v_hold, T_hold, k_pv, k_iv, i_v_max, kp_e, ki_e, i_e_max, T_min_on, k_c, T_c, psd__N_s, psd__N_r, diff__r_1, diff__r_2, _, _, _, pack__V_0, pack__Q_max, pack__C_b, pack__R_i, pack__SOC_0 = p
     engine__f = engine__p/J_e
     mg1__f = mg1__p/J_g
@@ -762,12 +762,12 @@ def update_0(t, x, u, p):
     T_dem = ((0) if (stopped > 0.5) else (F_dem*r_w))
     pack__soc = pack__SOC_0 + pack__cell__q/pack__Q_max
     P_req = k_soc*(SOC_t - pack__soc) + T_dem*car__f/r_w
-    on_new = ((0) if (T_dem <= 0) or (stopped > 0.5) else (((1) if (SOC_low > pack__soc) else (((((0) if (P_off > P_req) and (T_min_on < t - t_on) else (1))) if (on > 0.5) else (((1) if (P_on < P_req) else (0))))))))
+    on_new = ((0) if (T_dem <= 0) or (stopped > 0.5) else (((1) if (SOC_low > pack__soc) else (((((0) if (P_off > P_req) and (T_min_on < t - t_on) else (1))) if (eng_on > 0.5) else (((1) if (P_on < P_req) else (0))))))))
     P_e_new = on_new*min(P_e_max, max(P_e_min, P_req))
     w_ref_new = ((min(w_e_max, max(w_idle, P_e_new/tau_line))) if (on_new > 0.5) else (0))
     tau_e_new = ((min(T_e_max, P_e_new/max(w_idle, w_ref_new))) if (engine__f > 0.8*w_idle) and (on_new > 0.5) else (0))
-    t_on_new = ((t) if (on_new > 0.5) and (on < 0.5) else (t_on))
-    i_e_new = ((min(i_e_max, max(-i_e_max, i_e + T_c*(w_ref_new - engine__f)))) if (on > 0.5) and (on_new > 0.5) else (0))
+    t_on_new = ((t) if (on_new > 0.5) and (eng_on < 0.5) else (t_on))
+    i_e_new = ((min(i_e_max, max(-i_e_max, i_e + T_c*(w_ref_new - engine__f)))) if (eng_on > 0.5) and (on_new > 0.5) else (0))
     tau_g_new = min(T_g_max, max(-T_g_max, i_e_new*ki_e + kp_e*(w_ref_new - engine__f) - eng_lag__y*psd__N_s/(psd__N_r + psd__N_s)))
     W_regen = min(1, max(0, car__f/v_fade))*min(1, max(0, (SOC_hi - pack__soc)/(SOC_hi - SOC_knee)))
     T_ring_e = eng_lag__y*psd__N_r/(psd__N_r + psd__N_s)
