@@ -101,3 +101,6 @@ def export_equations(
         print(f"wrote {output}")
     else:
         sys.stdout.write(text)
+
+
+from . import export_c as _export_c  # noqa: E402,F401 - registers `bgc export c` and `bgc export fmu`

@@ -1,0 +1,1 @@
+"""Compiled backends: generated C built into shared libraries and integrated by SUNDIALS."""
