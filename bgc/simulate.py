@@ -440,8 +440,10 @@ def make_functions(mod, params, inputs, audit: bool, hybrid: Hybrid | None = Non
     return fun, (jac if getattr(mod, "HAS_JACOBIAN", True) else None)
 
 
-def run_prepared(prep: Prepared, progress=None):
-    """Integrate a prepared scenario; returns (SimulationResult, Outcome)."""
+def run_prepared(prep: Prepared, progress=None, integrator=None):
+    """Integrate a prepared scenario; returns (SimulationResult, Outcome).
+
+    `integrator`: a replacement for integrate_ode with its signature (the compiled backend's)."""
     from .results import SimulationResult
     from .results_select import build_signals
     mod, sc = prep.module, prep.scenario
@@ -463,7 +465,7 @@ def run_prepared(prep: Prepared, progress=None):
         # implicit blocks) keep them out of step-size control, or stiff runs crawl
         blind = audit and not hasattr(mod, "audit_jac")
         atol = np.concatenate([np.full(len(prep.x0), s.atol), [np.inf, np.inf]]) if blind else s.atol
-        outcome = integrate_ode(fun, jac, prep.t_eval[0], y0, prep.t_eval, bps, s.method, s.rtol, atol,
+        outcome = (integrator or integrate_ode)(fun, jac, prep.t_eval[0], y0, prep.t_eval, bps, s.method, s.rtol, atol,
                                 s.max_step, s.first_step, progress, names, hybrid)
         wall = _time.perf_counter() - wall
         signals, balance = build_signals(prep, outcome, audit, hybrid)

@@ -17,6 +17,7 @@ def simulate(
     t_end: Optional[float] = typer.Option(None, "--t-end", help="end time [s]"),
     output: Optional[Path] = typer.Option(None, "-o", "--output", help="results file (.h5)"),
     quiet: bool = typer.Option(False, "--quiet", "-q", help="no progress bar, no summary"),
+    backend: str = typer.Option("python", "--backend", help="python (scipy) or c (generated C + SUNDIALS CVODE)"),
 ) -> None:
     """Simulate a scenario and write HDF5 results (outputs/<scenario>.h5 by default)."""
     from .. import simulate as sim
@@ -35,7 +36,14 @@ def simulate(
             bar.update(task, completed=t - t0, t=t)
     try:
         from ..results import write_results
-        result, outcome = sim.run_prepared(prep, progress_cb)
+        if backend not in ("python", "c"):
+            from ..errors import UsageError
+            raise UsageError(f"--backend must be 'python' or 'c', got '{backend}'")
+        if backend == "c":
+            from ..backends.sundials import run_prepared_c
+            result, outcome = run_prepared_c(prep, progress_cb)
+        else:
+            result, outcome = sim.run_prepared(prep, progress_cb)
     finally:
         if bar is not None:
             bar.stop()

@@ -1,0 +1,265 @@
+"""`bgc simulate --backend c`: the generated C, compiled, integrated by SUNDIALS CVODE.
+
+The scenario is prepared, recorded and written by bgc.simulate exactly as for the
+default backend (prepare, Hybrid, run_prepared, build_signals); only the integrator
+differs: CVODE (BDF, variable order 1-5) through scikit-sundae, with the generated
+sparse Jacobian, a dense direct linear solver for small systems and SuperLU_MT for
+large ones. It restarts at input breakpoints and controller samples and stops on
+event guards (root finding in the event's direction), like bgc's own loop.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ..errors import UsageError
+from ..simulate import MAX_EVENTS, Outcome, _describe, run_prepared
+
+SPARSE_FROM = 60   # states (plus audit integrals) from which the sparse direct solver pays
+
+
+def _require_sksundae():
+    try:
+        from sksundae.cvode import CVODE  # noqa: F401
+    except ImportError:
+        raise UsageError("--backend c needs scikit-sundae and cffi: pip install 'bgc[c]'") from None
+
+
+def compiled_model(prep):
+    """The CModel of a prepared scenario's model (generated C and library from the cache)."""
+    from .c_build import CModel, build_library
+    from .c_cache import load_generated_c
+    gc = load_generated_c(prep.model_path, prep.model_sha256)
+    return CModel(gc, build_library(gc))
+
+
+class _Functions:
+    """rhs, Jacobian and guards of the compiled model for CVODE, with u = inputs at t
+    followed by the discrete values (which controllers and events change in place)."""
+
+    def __init__(self, cm, prep, hybrid, audit: bool):
+        ffi, lib, P = cm.ffi, cm.lib, cm.gc.name
+        self.cm, self.ffi, self.n, self.audit = cm, ffi, cm.n, audit
+        self.scalars = [s.scalar for s in prep.inputs]
+        self.hybrid = hybrid
+        self.u = np.zeros(max(cm.nu, 1))
+        self.p = np.array(prep.params, dtype=float) if len(prep.params) else np.zeros(1)
+        self.pw = np.zeros(2)
+        c = cm.counts
+        self.jv = np.zeros(max(c["JAC_NNZ"], 1))
+        self.aj = np.zeros(max(2 * self.n, 1))
+        self.g = np.zeros(max(c["N_EVENTS"], 1))
+        ptr = lambda a: ffi.cast("double *", ffi.from_buffer(a))  # noqa: E731
+        self._ptr = ptr
+        self.up, self.pp, self.pwp = ptr(self.u), ptr(self.p), ptr(self.pw)
+        self.jvp, self.ajp, self.gp = ptr(self.jv), ptr(self.aj), ptr(self.g)
+        self.ws = cm.ws
+        self.f_rhs = getattr(lib, f"{P}_rhs")
+        self.f_jac = getattr(lib, f"{P}_jac")
+        self.f_pow = getattr(lib, f"{P}_audit_powers")
+        self.f_ajac = getattr(lib, f"{P}_audit_jac", None) if c["HAS_AUDIT_JAC"] else None
+        self.f_guards = getattr(lib, f"{P}_event_guards")
+        colptr, rowind = cm.jac_pattern
+        cols = np.concatenate([np.full(colptr[j + 1] - colptr[j], j) for j in range(self.n)]) \
+            if self.n else np.zeros(0, dtype=int)
+        self.rows, self.cols = rowind, cols.astype(np.intp)
+        self.failed = None
+
+    def set_u(self, t):
+        k = 0
+        for s in self.scalars:
+            self.u[k] = s(t)
+            k += 1
+        if self.hybrid is not None:
+            for v in self.hybrid.d:
+                self.u[k] = v
+                k += 1
+
+    def rhs(self, t, y, yp):
+        self.set_u(t)
+        ffi = self.ffi
+        yptr = ffi.cast("double *", ffi.from_buffer(y))
+        if self.f_rhs(t, yptr, self.up, self.pp, self.ws, ffi.cast("double *", ffi.from_buffer(yp))):
+            self.failed = f"a nonlinear algebraic loop did not converge at t = {t:.9g}"
+            yp[:] = np.nan
+            return
+        if self.audit:
+            self.f_pow(t, yptr, self.up, self.pp, self.ws, self.pwp)
+            yp[self.n] = self.pw[0]
+            yp[self.n + 1] = self.pw[1]
+
+    def jac_dense(self, t, y, yp, JJ):
+        self.set_u(t)
+        yptr = self.ffi.cast("double *", self.ffi.from_buffer(y))
+        self.f_jac(t, yptr, self.up, self.pp, self.ws, self.jvp)
+        JJ[:, :] = 0.0
+        JJ[self.rows, self.cols] = self.jv[:len(self.rows)]
+        if self.audit and self.f_ajac is not None:
+            self.f_ajac(t, yptr, self.up, self.pp, self.ws, self.ajp)
+            JJ[self.n:, :self.n] = self.aj[:2 * self.n].reshape(2, self.n)
+
+    def sparse_pattern(self):
+        m = self.n + (2 if self.audit else 0)
+        S = np.zeros((m, m))
+        S[self.rows, self.cols] = 1
+        if self.audit and self.f_ajac is not None:
+            S[self.n:, :self.n] = 1
+        return S
+
+    def jac_sparse_factory(self):
+        """JJ in CSC order of sparse_pattern(): the model's entries per column, then the
+        two audit rows."""
+        S = self.sparse_pattern()
+        m = S.shape[0]
+        order = []          # for each CSC slot: ("j", k) model entry k, or ("a", i, j) audit entry
+        colptr, rowind = self.cm.jac_pattern
+        for j in range(m):
+            for i in np.flatnonzero(S[:, j]):
+                if i < self.n:
+                    k = colptr[j] + int(np.flatnonzero(rowind[colptr[j]:colptr[j + 1]] == i)[0])
+                    order.append(k)
+                else:
+                    order.append(-(1 + (i - self.n) * self.n + j))
+        order = np.array(order, dtype=np.intp)
+        model_slots = np.flatnonzero(order >= 0)
+        model_idx = order[model_slots]
+        audit_slots = np.flatnonzero(order < 0)
+        audit_idx = -order[audit_slots] - 1
+
+        def jac(t, y, yp, JJ):
+            self.set_u(t)
+            yptr = self.ffi.cast("double *", self.ffi.from_buffer(y))
+            self.f_jac(t, yptr, self.up, self.pp, self.ws, self.jvp)
+            JJ[model_slots] = self.jv[model_idx]
+            if audit_slots.size:
+                self.f_ajac(t, yptr, self.up, self.pp, self.ws, self.ajp)
+                JJ[audit_slots] = self.aj[audit_idx]
+        return S, jac
+
+    def guards(self, t, y, events):
+        self.set_u(t)
+        yptr = self.ffi.cast("double *", self.ffi.from_buffer(y))
+        if self.f_guards(t, yptr, self.up, self.pp, self.ws, self.ffi.cast("double *", self.ffi.from_buffer(events))):
+            events[:] = np.nan
+
+
+def make_integrator(cm, prep):
+    """An integrate_ode replacement (same signature and Outcome) that runs CVODE on `cm`."""
+    from sksundae.cvode import CVODE
+
+    def integrate(fun, jac, t0, y0, t_eval, breakpoints, method="Radau", rtol=1e-6, atol=1e-9,
+                  max_step=None, first_step=None, progress=None, names=(), hybrid=None) -> Outcome:
+        n = cm.n
+        audit = len(y0) == n + 2
+        F = _Functions(cm, prep, hybrid, audit)
+        t_end = float(t_eval[-1])
+        Y = np.full((len(y0), len(t_eval)), np.nan)
+        out = Outcome(t_eval, Y, "success", "the solver reached the end time")
+        if len(y0) == 0:
+            return Outcome(t_eval, Y, "success", "no states: the outputs are algebraic")
+        m = len(y0)
+        atol_v = np.broadcast_to(np.asarray(atol, dtype=float), (m,)).copy()
+        if not np.all(np.isfinite(atol_v)):
+            atol_v[~np.isfinite(atol_v)] = 1e300  # audit integrals kept out of error control
+        opts = dict(method="BDF", rtol=float(rtol), atol=atol_v, max_num_steps=100000)
+        if max_step:
+            opts["max_step"] = float(max_step)
+        if cm.counts["HAS_JACOBIAN"] and cm.counts["JAC_NNZ"] and (not audit or F.f_ajac is not None):
+            if m >= SPARSE_FROM:
+                S, jacfn = F.jac_sparse_factory()
+                opts.update(linsolver="sparse", sparsity=S, jacfn=jacfn)
+            else:
+                opts.update(linsolver="dense", jacfn=F.jac_dense)
+        events = tuple(hybrid.events) if hybrid else ()
+        if events:
+            def eventsfn(t, y, ev):  # a plain function: sksundae reads attributes from it
+                F.guards(t, y, ev)
+            eventsfn.terminal = [True] * len(events)
+            eventsfn.direction = [int(e[1]) for e in events]
+            opts.update(eventsfn=eventsfn, num_events=len(events))
+        solver = CVODE(F.rhs, **opts)
+        samples = sorted(hybrid.samples) if hybrid else []
+        cuts = sorted({float(b) for b in list(breakpoints) + samples if t0 < b < t_end}) + [t_end]
+        k = 0
+        t, y = float(t0), np.asarray(y0, dtype=float).copy()
+        if hybrid:
+            hybrid.sample(t, y)
+        if t_eval[0] <= t0:
+            Y[:, 0] = y
+            k = 1
+
+        def finish(status, message, t_fail=math.nan):
+            out.status, out.message, out.t_failed = status, message, t_fail
+            out.t, out.y = t_eval[:k], Y[:, :k]
+            return out
+
+        ci = 0
+        while ci < len(cuts):
+            seg_end = cuts[ci]
+            if seg_end <= t:
+                ci += 1
+                continue
+            tiny = 1e-12 * max(1.0, abs(seg_end))
+            rest = t_eval[k:]
+            inside = rest[(rest > t + tiny) & (rest < seg_end - tiny)]
+            tspan = np.concatenate([[t], inside, [seg_end]])
+            try:
+                sol = solver.solve(tspan, y)
+            except KeyboardInterrupt:
+                return finish("interrupted", f"interrupted by the user near t = {t:.9g}", t)
+            out.nfev += int(sol.nfev)
+            out.njev += int(sol.njev)
+            out.steps += len(sol.t) - 1
+            ts, ys = np.asarray(sol.t), np.asarray(sol.y)
+            hit_event = bool(events) and sol.status == 2  # CV_ROOT_RETURN: a terminal event
+            # the requested output times come first, in order (an event row is appended last)
+            reached = len(ts) - 1 - (1 if hit_event else 0)
+            num = max(0, min(len(inside), reached))
+            Y[:, k:k + num] = ys[1:1 + num].T
+            k += num
+            if F.failed or not sol.success:
+                tf = float(ts[-1]) if len(ts) else t
+                return finish("failed", f"CVODE failed near t = {tf:.9g}: {F.failed or sol.message}; "
+                              f"state: {_describe(ys[-1], names) if len(ys) else '?'}", tf)
+            if not np.all(np.isfinite(ys[-1])):
+                bad = [names[i] if i < len(names) else f"y[{i}]" for i in np.flatnonzero(~np.isfinite(ys[-1]))]
+                return finish("failed", f"the solution became NaN/inf near t = {ts[-1]:.9g} in {', '.join(bad)}",
+                              float(ts[-1]))
+            if not hit_event and k < len(t_eval) and abs(t_eval[k] - seg_end) <= tiny:
+                Y[:, k] = ys[-1]
+                k += 1
+            if hit_event:
+                te, ye = float(sol.t_events[-1]), np.array(sol.y_events[-1], dtype=float)
+                if k < len(t_eval) and abs(t_eval[k] - te) <= 1e-12 * max(1.0, abs(te)):
+                    Y[:, k] = ye  # the value reached, before the event's changes (as bgc's loop records)
+                    k += 1
+                fired = np.flatnonzero(np.asarray(sol.i_events[-1]))
+                for i in fired:
+                    ye = hybrid.fire(int(i), te, ye)
+                if hybrid.n_events_fired > MAX_EVENTS:
+                    return finish("failed", f"more than {MAX_EVENTS} events (chattering?) by t = {te:.9g}", te)
+                t, y = te, ye
+                continue
+            t, y = float(seg_end), ys[-1].copy()
+            if progress is not None:
+                progress(t)
+            if hybrid:
+                try:
+                    hybrid.sample(t, y)
+                except (ValueError, ZeroDivisionError, OverflowError, ArithmeticError) as exc:
+                    return finish("failed", f"a controller update at t = {t:.9g} failed: {type(exc).__name__}: {exc}",
+                                  t)
+            ci += 1
+        return finish("success", "the solver reached the end time")
+    return integrate
+
+
+def run_prepared_c(prep, progress=None):
+    """run_prepared with the compiled model and CVODE; returns (SimulationResult, Outcome)."""
+    _require_sksundae()
+    cm = compiled_model(prep)
+    result, outcome = run_prepared(prep, progress, integrator=make_integrator(cm, prep))
+    result.provenance["solver"] = "CVODE (BDF, SUNDIALS via scikit-sundae)"
+    result.provenance["backend"] = "c"
+    return result, outcome
