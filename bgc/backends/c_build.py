@@ -83,17 +83,24 @@ def build_library(gc: GeneratedC, cc: str | None = None, flags=(), use_cache: bo
     return target
 
 
+@lru_cache(maxsize=64)
+def _open(declarations: str, library: str):
+    """cffi's (FFI, library) for a built library, once per process (parsing the
+    declarations costs tens of milliseconds)."""
+    import cffi
+    ffi = cffi.FFI()
+    ffi.cdef(declarations)
+    return ffi, ffi.dlopen(library)
+
+
 class CModel:
     """A compiled model: numpy-friendly calls of the generated C functions.
 
     Each instance owns its workspace (the implicit blocks' Newton guesses)."""
 
     def __init__(self, gc: GeneratedC, library: Path):
-        import cffi
         self.gc = gc
-        self.ffi = cffi.FFI()
-        self.ffi.cdef(gc.declarations)
-        self.lib = self.ffi.dlopen(str(library))
+        self.ffi, self.lib = _open(gc.declarations, str(library))
         c = dict(gc.counts)
         self.n, self.nu, self.np = c["N_STATES"], c["N_INPUTS"], c["N_PARAMETERS"]
         self.counts = c

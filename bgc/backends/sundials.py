@@ -178,7 +178,10 @@ def make_integrator(cm, prep):
             eventsfn.terminal = [True] * len(events)
             eventsfn.direction = [int(e[1]) for e in events]
             opts.update(eventsfn=eventsfn, num_events=len(events))
-        solver = CVODE(F.rhs, **opts)
+        import warnings
+        with warnings.catch_warnings():  # sksundae notes that our jacfn replaces its own sparse estimate
+            warnings.filterwarnings("ignore", message="Custom sparse Jacobian approximation")
+            solver = CVODE(F.rhs, **opts)
         samples = sorted(hybrid.samples) if hybrid else []
         cuts = sorted({float(b) for b in list(breakpoints) + samples if t0 < b < t_end}) + [t_end]
         k = 0
