@@ -114,3 +114,28 @@ def test_backend_c_refuses_clearly_without_a_compiler(monkeypatch, cache, capsys
 def test_unknown_backend_is_a_usage_error(capsys):
     rc = bgc_main(["simulate", str(MODELS / "quarter_car_bump.yaml"), "--backend", "fortran"])
     assert rc == 2 and "--backend" in capsys.readouterr().err
+
+
+def test_sparse_linear_solver_on_a_chain_agrees_with_the_default_backend(tmp_path, cache):
+    """35 mass-spring-damper cells (70 states: above SPARSE_FROM, so CVODE uses SuperLU_MT
+    with the generated CSC Jacobian), with the energy audit: states to 1e-5 of their
+    amplitude (Radau and BDF at rtol 1e-9 each; the wave that reaches the far end of the
+    chain is small, so 1e-6 runs differ by 1e-4 there) and a closing energy balance."""
+    import sys
+    sys.path.insert(0, str(ROOT / "bench"))
+    from compile_scaling import chain_model
+    from bgc.backends.sundials import SPARSE_FROM
+    (tmp_path / "chain.yaml").write_text(chain_model(35), encoding="utf-8")
+    sc = tmp_path / "s.yaml"
+    sc.write_text("bgc: 1\nscenario: chain\nmodel: chain.yaml\n"
+                  "inputs:\n  force: {type: step, at: 0.5, before: 0.0, after: 10.0}\n"
+                  "time: {end: 3.0, dt: 0.01}\nsolver: {method: Radau, rtol: 1.0e-9, atol: 1.0e-12}\n"
+                  "record: [states, energies, powers]\n", encoding="utf-8")
+    ref, got = _both(sc, cache)
+    a, b = _signals(ref), _signals(got)
+    states = [n for n in a if n.endswith(".p") or n.endswith(".q")]
+    assert len(states) == 70 >= SPARSE_FROM
+    for name in states:
+        scale = max(np.max(np.abs(a[name])), 1e-300)
+        assert np.max(np.abs(b[name] - a[name])) <= 1e-5 * scale, name
+    assert abs(got.energy_balance["relative_residual"]) < 1e-6

@@ -126,7 +126,8 @@ def test_c_agrees_with_python_module(path, built):
         _close(cm.rhs(t, x, u, p), want, "rhs", blocks)
         if mod.HAS_JACOBIAN:
             _close(cm.jac(t, x, u, p), mod.jac(t, X, U, P), "jac", blocks)
-        sig = mod.signals(t, x, u, P)
+        with np.errstate(all="ignore"):  # NaN outside a law's domain is compared as NaN
+            sig = mod.signals(t, x, u, P)
         _close(cm.signals(t, x, u, p), [float(np.ravel(sig[k])[0]) for k in mod.SIGNALS], "signals", blocks)
         en = mod.energies(t, x, u, P)
         _close(cm.energies(t, x, u, p), [float(np.ravel(en[k])[0]) for k in mod.ENERGIES], "energies", blocks)
