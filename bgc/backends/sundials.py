@@ -3,8 +3,8 @@
 The scenario is prepared, recorded and written by bgc.simulate exactly as for the
 default backend (prepare, Hybrid, run_prepared, build_signals); only the integrator
 differs: CVODE (BDF, variable order 1-5) through scikit-sundae, with the generated
-sparse Jacobian, a dense direct linear solver for small systems and SuperLU_MT for
-large ones. It restarts at input breakpoints and controller samples and stops on
+Jacobian, SUNDIALS' dense direct linear solver up to SPARSE_FROM unknowns and
+SuperLU_MT with the CSC pattern above. It restarts at input breakpoints and controller samples and stops on
 event guards (root finding in the event's direction), like bgc's own loop.
 """
 from __future__ import annotations
@@ -16,7 +16,9 @@ import numpy as np
 from ..errors import UsageError
 from ..simulate import MAX_EVENTS, Outcome, _describe, run_prepared
 
-SPARSE_FROM = 60   # states (plus audit integrals) from which the sparse direct solver pays
+# unknowns from which the sparse direct solver (SuperLU_MT) is used: below, SUNDIALS' dense LU
+# is faster (chains of 200 and 600 states: 0.12 s against 0.6 s, 0.58 s against 0.88 s)
+SPARSE_FROM = 1000
 
 
 def _require_sksundae():
@@ -55,6 +57,10 @@ class _Functions:
         self.up, self.pp, self.pwp = ptr(self.u), ptr(self.p), ptr(self.pw)
         self.jvp, self.ajp, self.gp = ptr(self.jv), ptr(self.aj), ptr(self.g)
         self.ws = cm.ws
+        self.xb, self.dxb = np.zeros(max(self.n, 1)), np.zeros(max(self.n, 1))
+        self.xp, self.dxp = ptr(self.xb), ptr(self.dxb)
+        if self.n:
+            self.dxb = self.dxb[:self.n]
         self.f_rhs = getattr(lib, f"{P}_rhs")
         self.f_jac = getattr(lib, f"{P}_jac")
         self.f_pow = getattr(lib, f"{P}_audit_powers")
@@ -77,17 +83,21 @@ class _Functions:
                 k += 1
 
     def rhs(self, t, y, yp):
+        # copies into our own buffers (pointers cast once) cost less than casting
+        # SUNDIALS' arrays on every call
         self.set_u(t)
-        ffi = self.ffi
-        yptr = ffi.cast("double *", ffi.from_buffer(y))
-        if self.f_rhs(t, yptr, self.up, self.pp, self.ws, ffi.cast("double *", ffi.from_buffer(yp))):
+        n = self.n
+        self.xb[:] = y[:n]
+        if self.f_rhs(t, self.xp, self.up, self.pp, self.ws, self.dxp):
             self.failed = f"a nonlinear algebraic loop did not converge at t = {t:.9g}"
             yp[:] = np.nan
             return
         if self.audit:
-            self.f_pow(t, yptr, self.up, self.pp, self.ws, self.pwp)
-            yp[self.n] = self.pw[0]
-            yp[self.n + 1] = self.pw[1]
+            self.f_pow(t, self.xp, self.up, self.pp, self.ws, self.pwp)
+            yp[:n] = self.dxb
+            yp[n:] = self.pw
+        else:
+            yp[:] = self.dxb
 
     def jac_dense(self, t, y, yp, JJ):
         self.set_u(t)

@@ -140,6 +140,12 @@ static int fire_events(Comp *c, double t, double *x, const double *g, int *fired
         double out[ATLEAST1(NX + NU)];
         int cnt = BGC_M(EVENT_COUNT)[i], start = BGC_M(EVENT_START)[i];
         if (BGC_M(event)(i, t, x, c->u, c->p, c->ws, out)) return -1;
+        for (int k = 0; k < cnt; ++k)
+            if (!isfinite(out[k])) {
+                logf_(c, fmi2Error, "logStatusError", "event %s at t = %.9g: a new value is not finite",
+                      BGC_M(EVENT_NAMES)[i], t);
+                return -1;
+            }
         for (int k = 0; k < cnt; ++k) {
             int tg = BGC_M(EVENT_TARGETS)[start + k];
             if (tg < NX) changed = 1;
@@ -182,6 +188,12 @@ static int run_samples(Comp *c, double t, double *x)
     for (int k = 0; k < NC; ++k) {
         due[k] = sample_due(c, k, t);
         if (due[k] && BGC_M(update)(k, t, x, c->u, c->p, c->ws, out[k])) return -1;
+        for (int i = 0; due[k] && i < BGC_M(CTRL_COUNT)[k]; ++i)
+            if (!isfinite(out[k][i])) {
+                logf_(c, fmi2Error, "logStatusError", "controller %s at t = %.9g: a new value is not finite",
+                      BGC_M(CONTROLLER_NAMES)[k], t);
+                return -1;
+            }
     }
     for (int k = 0; k < NC; ++k) {
         if (!due[k]) continue;

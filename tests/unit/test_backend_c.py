@@ -116,15 +116,16 @@ def test_unknown_backend_is_a_usage_error(capsys):
     assert rc == 2 and "--backend" in capsys.readouterr().err
 
 
-def test_sparse_linear_solver_on_a_chain_agrees_with_the_default_backend(tmp_path, cache):
-    """35 mass-spring-damper cells (70 states: above SPARSE_FROM, so CVODE uses SuperLU_MT
-    with the generated CSC Jacobian), with the energy audit: states to 1e-5 of their
+def test_sparse_linear_solver_on_a_chain_agrees_with_the_default_backend(tmp_path, cache, monkeypatch):
+    """35 mass-spring-damper cells (70 states; SPARSE_FROM lowered so that CVODE uses
+    SuperLU_MT with the generated CSC Jacobian), with the energy audit: states to 1e-5 of their
     amplitude (Radau and BDF at rtol 1e-9 each; the wave that reaches the far end of the
     chain is small, so 1e-6 runs differ by 1e-4 there) and a closing energy balance."""
     import sys
     sys.path.insert(0, str(ROOT / "bench"))
     from compile_scaling import chain_model
-    from bgc.backends.sundials import SPARSE_FROM
+    from bgc.backends import sundials
+    monkeypatch.setattr(sundials, "SPARSE_FROM", 60)
     (tmp_path / "chain.yaml").write_text(chain_model(35), encoding="utf-8")
     sc = tmp_path / "s.yaml"
     sc.write_text("bgc: 1\nscenario: chain\nmodel: chain.yaml\n"
@@ -134,7 +135,7 @@ def test_sparse_linear_solver_on_a_chain_agrees_with_the_default_backend(tmp_pat
     ref, got = _both(sc, cache)
     a, b = _signals(ref), _signals(got)
     states = [n for n in a if n.endswith(".p") or n.endswith(".q")]
-    assert len(states) == 70 >= SPARSE_FROM
+    assert len(states) == 70 >= sundials.SPARSE_FROM
     for name in states:
         scale = max(np.max(np.abs(a[name])), 1e-300)
         assert np.max(np.abs(b[name] - a[name])) <= 1e-5 * scale, name
