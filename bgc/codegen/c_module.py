@@ -108,12 +108,12 @@ class _Emitter:
         except Exception:  # cse cannot always rewrite piecewise conditions: print as is
             repl, reduced = [], exprs
         pending = dict(repl)
-        order = [s for s, _ in repl]
+        order = {s: k for k, (s, _) in enumerate(repl)}
         done: set = set()
         out: list[str] = []
 
         def need(expr):
-            for s in sorted(expr.free_symbols & pending.keys(), key=order.index):
+            for s in sorted(expr.free_symbols & pending.keys(), key=order.__getitem__):
                 if s in done:
                     continue
                 need(pending[s])

@@ -21,7 +21,7 @@ from ..elements import REGISTRY
 from ..ir import StateEquations
 from ..naming import sym
 from ..passes.equations import state_description
-from ..passes.reduce import item_free, needed_items
+from ..passes.reduce import item_free
 from ..passes.units import infer_units
 
 
@@ -42,13 +42,27 @@ def fmu_guid(gc: GeneratedC) -> str:
     return "{" + str(uuid.UUID(gc.sha256[:32])) + "}"
 
 
-def _deps(se: StateEquations, exprs, known: dict) -> list[int]:
-    """1-based indices of the states and inputs that `exprs` depend on, transitively
-    through the sorted assignments."""
-    roots = set().union(*[sp.sympify(e).free_symbols for e in exprs]) if exprs else set()
-    body = needed_items(se.compact, roots)
-    used = roots | (set().union(*[item_free(a) for a in body]) if body else set())
-    return sorted(known[s] for s in used if s in known)
+class _Dependencies:
+    """1-based indices of the states and inputs each expression depends on, transitively
+    through the sorted assignments: one forward pass over them (linear in model size)."""
+
+    def __init__(self, se: StateEquations, known: dict):
+        self.known = known
+        self.of: dict = {}
+        for item in se.compact:
+            deps = frozenset().union(*[self._sym(s) for s in item_free(item)]) if item_free(item) else frozenset()
+            targets = item.variables if hasattr(item, "variables") else (item.target,)
+            for t in targets:
+                self.of[t] = deps
+
+    def _sym(self, s) -> frozenset:
+        if s in self.of:
+            return self.of[s]
+        return frozenset((self.known[s],)) if s in self.known else frozenset()
+
+    def __call__(self, exprs) -> list[int]:
+        syms = set().union(*[sp.sympify(e).free_symbols for e in exprs]) if exprs else set()
+        return sorted(frozenset().union(*[self._sym(s) for s in syms]) if syms else ())
 
 
 def sensor_signals(se: StateEquations) -> list[str]:
@@ -171,18 +185,19 @@ def model_description(se: StateEquations, gc: GeneratedC, kind: str, stop_time: 
     outputs = [v for v in vs if v.causality == "output"]
     alias = se.outputs
     by_name = {str(x.target): x.target for x in eqs.assignments}
+    _deps = _Dependencies(se, known)
     if outputs:
         lines.append("    <Outputs>")
         for v in outputs:
             e = alias.get(by_name[v.name], by_name[v.name])
-            deps = " ".join(map(str, _deps(se, [e], known)))
+            deps = " ".join(map(str, _deps([e])))
             lines.append(f'      <Unknown index="{index[v.name]}" dependencies="{deps}"/>')
         lines.append("    </Outputs>")
     ders = [v for v in vs if v.derivative is not None]
     if ders:
         lines.append("    <Derivatives>")
         for i, v in enumerate(ders):
-            deps = " ".join(map(str, _deps(se, [se.rates[i]], known)))
+            deps = " ".join(map(str, _deps([se.rates[i]])))
             lines.append(f'      <Unknown index="{index[v.name]}" dependencies="{deps}"/>')
         lines.append("    </Derivatives>")
     initial_unknowns = sorted(index[v.name] for v in outputs + ders)
