@@ -1,9 +1,10 @@
 """Speed of `bgc simulate --backend c` (generated C + SUNDIALS CVODE) against the default
 backend (generated Python + scipy Radau), and against hand-written C + CVODE.
 
-Cases: the quarter car of models/quarter_car_bump.yaml over 10 s, and a chain of 100
+Cases: the quarter car of models/quarter_car_bump.yaml over 10 s, a chain of 100
 mass-spring-damper cells (bench/compile_scaling.py's chain, 200 states) pushed by a
-force step over 10 s. Both backends run the same prepared scenario through
+force step over 10 s, and the four-wheel ABS stop with its 1 ms controllers (the
+real-time factor: simulated time / CPU time). Both backends run the same prepared scenario through
 bgc.simulate.run_prepared (inputs, recording, energy audit off unless the scenario
 records it); the first run of the C backend builds and caches the library and is not
 timed. CPU time (time.process_time, the machine is shared), median of --repeat runs,
@@ -77,7 +78,8 @@ def main() -> None:
     args = ap.parse_args()
     with tempfile.TemporaryDirectory() as d:
         cases = [("quarter car, 10 s bump", ROOT / "models" / "quarter_car_bump.yaml", 10.0),
-                 ("100-cell chain, 10 s step", chain_scenario(Path(d)), None)]
+                 ("100-cell chain, 10 s step", chain_scenario(Path(d)), None),
+                 ("four-wheel ABS stop, 1 ms", ROOT / "models" / "braking" / "abs_four_wheel_stop.yaml", None)]
         rows = []
         for label, sc, t_end in cases:
             prep = prepare(sc, t_end=t_end)
@@ -88,11 +90,13 @@ def main() -> None:
             for _ in range(args.repeat):
                 py.append(cpu(lambda: run_prepared(prepare(sc, t_end=t_end))))
                 c.append(cpu(lambda: run_prepared_c(prepare(sc, t_end=t_end))))
-            rows.append((label, n, statistics.median(py), statistics.median(c)))
+            span = float(prep.t_eval[-1] - prep.t_eval[0])
+            rows.append((label, n, statistics.median(py), statistics.median(c), span))
         hw = handwritten(args.repeat)
-    print(f"{'case':<28} {'states':>6} {'python+Radau':>13} {'C+CVODE':>9} {'speed-up':>9}   (CPU s, median of {args.repeat})")
-    for label, n, py, c in rows:
-        print(f"{label:<28} {n:>6} {py:>13.4f} {c:>9.4f} {py / c:>8.1f}x")
+    print(f"{'case':<28} {'states':>6} {'python+Radau':>13} {'C+CVODE':>9} {'speed-up':>9} {'C real time':>12}"
+          f"   (CPU s, median of {args.repeat})")
+    for label, n, py, c, span in rows:
+        print(f"{label:<28} {n:>6} {py:>13.4f} {c:>9.4f} {py / c:>8.1f}x {span / c:>11.0f}x")
     if hw is not None:
         c_qc = rows[0][3]
         print(f"hand-written C + CVODE, quarter car: {hw:.4f} s; bgc --backend c / hand-written = {c_qc / hw:.1f}x "

@@ -71,6 +71,7 @@ class _Functions:
             if self.n else np.zeros(0, dtype=int)
         self.rows, self.cols = rowind, cols.astype(np.intp)
         self.failed = None
+        self.nfev = self.njev = 0
 
     def set_u(self, t):
         k = 0
@@ -83,6 +84,7 @@ class _Functions:
                 k += 1
 
     def rhs(self, t, y, yp):
+        self.nfev += 1
         # copies into our own buffers (pointers cast once) cost less than casting
         # SUNDIALS' arrays on every call
         self.set_u(t)
@@ -100,6 +102,7 @@ class _Functions:
             yp[:] = self.dxb
 
     def jac_dense(self, t, y, yp, JJ):
+        self.njev += 1
         self.set_u(t)
         yptr = self.ffi.cast("double *", self.ffi.from_buffer(y))
         self.f_jac(t, yptr, self.up, self.pp, self.ws, self.jvp)
@@ -138,6 +141,7 @@ class _Functions:
         audit_idx = -order[audit_slots] - 1
 
         def jac(t, y, yp, JJ):
+            self.njev += 1
             self.set_u(t)
             yptr = self.ffi.cast("double *", self.ffi.from_buffer(y))
             self.f_jac(t, yptr, self.up, self.pp, self.ws, self.jvp)
@@ -194,6 +198,7 @@ def make_integrator(cm, prep):
             solver = CVODE(F.rhs, **opts)
         samples = sorted(hybrid.samples) if hybrid else []
         cuts = sorted({float(b) for b in list(breakpoints) + samples if t0 < b < t_end}) + [t_end]
+        input_breaks = {float(b) for b in breakpoints}
         k = 0
         t, y = float(t0), np.asarray(y0, dtype=float).copy()
         if hybrid:
@@ -203,10 +208,80 @@ def make_integrator(cm, prep):
             k = 1
 
         def finish(status, message, t_fail=math.nan):
+            out.nfev, out.njev = F.nfev, F.njev
             out.status, out.message, out.t_failed = status, message, t_fail
             out.t, out.y = t_eval[:k], Y[:, :k]
             return out
 
+        def failure(r):
+            tf = float(r.t)
+            return finish("failed", f"CVODE failed near t = {tf:.9g}: {F.failed or r.message}; "
+                          f"state: {_describe(np.asarray(r.y), names)}", tf)
+
+        if not (hybrid and hybrid.samples):
+            # no controller: one solve per stretch between input breakpoints (the fastest path
+            # through scikit-sundae), restarted after each event
+            ci = 0
+            while ci < len(cuts):
+                seg_end = cuts[ci]
+                if seg_end <= t:
+                    ci += 1
+                    continue
+                tiny = 1e-12 * max(1.0, abs(seg_end))
+                rest = t_eval[k:]
+                inside = rest[(rest > t + tiny) & (rest < seg_end - tiny)]
+                tspan = np.concatenate([[t], inside, [seg_end]])
+                try:
+                    sol = solver.solve(tspan, y)
+                except KeyboardInterrupt:
+                    return finish("interrupted", f"interrupted by the user near t = {t:.9g}", t)
+                out.steps += len(sol.t) - 1
+                ts, ys = np.asarray(sol.t), np.asarray(sol.y)
+                hit_event = bool(events) and sol.status == 2  # CV_ROOT_RETURN: a terminal event
+                # the requested output times come first, in order (an event row is appended last)
+                reached = len(ts) - 1 - (1 if hit_event else 0)
+                num = max(0, min(len(inside), reached))
+                Y[:, k:k + num] = ys[1:1 + num].T
+                k += num
+                if F.failed or not sol.success:
+                    tf = float(ts[-1]) if len(ts) else t
+                    return finish("failed", f"CVODE failed near t = {tf:.9g}: {F.failed or sol.message}; "
+                                  f"state: {_describe(ys[-1], names) if len(ys) else '?'}", tf)
+                if not np.all(np.isfinite(ys[-1])):
+                    bad = [names[i] if i < len(names) else f"y[{i}]" for i in np.flatnonzero(~np.isfinite(ys[-1]))]
+                    return finish("failed", f"the solution became NaN/inf near t = {ts[-1]:.9g} in {', '.join(bad)}",
+                                  float(ts[-1]))
+                if not hit_event and k < len(t_eval) and abs(t_eval[k] - seg_end) <= tiny:
+                    Y[:, k] = ys[-1]
+                    k += 1
+                if hit_event:
+                    te, ye = float(sol.t_events[-1]), np.array(sol.y_events[-1], dtype=float)
+                    if k < len(t_eval) and abs(t_eval[k] - te) <= 1e-12 * max(1.0, abs(te)):
+                        Y[:, k] = ye  # the value reached, before the event's changes (as bgc's loop records)
+                        k += 1
+                    fired = np.flatnonzero(np.asarray(sol.i_events[-1]))
+                    for i in fired:
+                        ye = hybrid.fire(int(i), te, ye)
+                    if hybrid.n_events_fired > MAX_EVENTS:
+                        return finish("failed", f"more than {MAX_EVENTS} events (chattering?) by t = {te:.9g}", te)
+                    t, y = te, ye
+                    continue
+                t, y = float(seg_end), ys[-1].copy()
+                if progress is not None:
+                    progress(t)
+                if hybrid:
+                    try:
+                        hybrid.sample(t, y)
+                    except (ValueError, ZeroDivisionError, OverflowError, ArithmeticError) as exc:
+                        return finish("failed", f"a controller update at t = {t:.9g} failed: {type(exc).__name__}: {exc}",
+                                      t)
+                ci += 1
+            return finish("success", "the solver reached the end time")
+
+        # with controllers: one CVODE run, stepped output by output and re-initialised only
+        # where the solution or its right-hand side jumps: input breakpoints, events, and
+        # samples that change a discrete value
+        solver.init_step(t, y)
         ci = 0
         while ci < len(cuts):
             seg_end = cuts[ci]
@@ -214,55 +289,58 @@ def make_integrator(cm, prep):
                 ci += 1
                 continue
             tiny = 1e-12 * max(1.0, abs(seg_end))
-            rest = t_eval[k:]
-            inside = rest[(rest > t + tiny) & (rest < seg_end - tiny)]
-            tspan = np.concatenate([[t], inside, [seg_end]])
+            event = None
             try:
-                sol = solver.solve(tspan, y)
+                while True:
+                    target = t_eval[k] if k < len(t_eval) and t_eval[k] < seg_end - tiny else seg_end
+                    r = solver.step(float(target), tstop=float(seg_end))
+                    out.steps += 1
+                    if F.failed or not r.success:
+                        return failure(r)
+                    if not np.all(np.isfinite(r.y)):
+                        bad = [names[i] if i < len(names) else f"y[{i}]" for i in np.flatnonzero(~np.isfinite(r.y))]
+                        return finish("failed", f"the solution became NaN/inf near t = {float(r.t):.9g} in "
+                                      f"{', '.join(bad)}", float(r.t))
+                    if events and r.status == 2:  # CV_ROOT_RETURN: an event guard crossed
+                        event = r
+                        break
+                    if target == seg_end:
+                        break
+                    Y[:, k] = r.y
+                    k += 1
+                    if progress is not None and k % 1000 == 0:
+                        progress(float(r.t))
             except KeyboardInterrupt:
                 return finish("interrupted", f"interrupted by the user near t = {t:.9g}", t)
-            out.nfev += int(sol.nfev)
-            out.njev += int(sol.njev)
-            out.steps += len(sol.t) - 1
-            ts, ys = np.asarray(sol.t), np.asarray(sol.y)
-            hit_event = bool(events) and sol.status == 2  # CV_ROOT_RETURN: a terminal event
-            # the requested output times come first, in order (an event row is appended last)
-            reached = len(ts) - 1 - (1 if hit_event else 0)
-            num = max(0, min(len(inside), reached))
-            Y[:, k:k + num] = ys[1:1 + num].T
-            k += num
-            if F.failed or not sol.success:
-                tf = float(ts[-1]) if len(ts) else t
-                return finish("failed", f"CVODE failed near t = {tf:.9g}: {F.failed or sol.message}; "
-                              f"state: {_describe(ys[-1], names) if len(ys) else '?'}", tf)
-            if not np.all(np.isfinite(ys[-1])):
-                bad = [names[i] if i < len(names) else f"y[{i}]" for i in np.flatnonzero(~np.isfinite(ys[-1]))]
-                return finish("failed", f"the solution became NaN/inf near t = {ts[-1]:.9g} in {', '.join(bad)}",
-                              float(ts[-1]))
-            if not hit_event and k < len(t_eval) and abs(t_eval[k] - seg_end) <= tiny:
-                Y[:, k] = ys[-1]
-                k += 1
-            if hit_event:
-                te, ye = float(sol.t_events[-1]), np.array(sol.y_events[-1], dtype=float)
+            if event is not None:
+                te, ye = float(event.t), np.array(event.y, dtype=float)
                 if k < len(t_eval) and abs(t_eval[k] - te) <= 1e-12 * max(1.0, abs(te)):
                     Y[:, k] = ye  # the value reached, before the event's changes (as bgc's loop records)
                     k += 1
-                fired = np.flatnonzero(np.asarray(sol.i_events[-1]))
-                for i in fired:
+                for i in np.flatnonzero(np.asarray(event.i_events[-1])):
                     ye = hybrid.fire(int(i), te, ye)
                 if hybrid.n_events_fired > MAX_EVENTS:
                     return finish("failed", f"more than {MAX_EVENTS} events (chattering?) by t = {te:.9g}", te)
                 t, y = te, ye
+                solver.init_step(t, y)
                 continue
-            t, y = float(seg_end), ys[-1].copy()
+            t, y = float(seg_end), np.array(r.y, dtype=float)
+            if k < len(t_eval) and abs(t_eval[k] - seg_end) <= tiny:
+                Y[:, k] = y
+                k += 1
             if progress is not None:
                 progress(t)
+            restart = seg_end in input_breaks
             if hybrid:
+                before = list(hybrid.d)
                 try:
                     hybrid.sample(t, y)
                 except (ValueError, ZeroDivisionError, OverflowError, ArithmeticError) as exc:
                     return finish("failed", f"a controller update at t = {t:.9g} failed: {type(exc).__name__}: {exc}",
                                   t)
+                restart = restart or hybrid.d != before
+            if restart:
+                solver.init_step(t, y)
             ci += 1
         return finish("success", "the solver reached the end time")
     return integrate
