@@ -742,12 +742,13 @@ def _functions(mod, params, inputs, audit, hybrid, method):
     return make_functions(mod, params, inputs, audit, hybrid)
 
 
-def run_prepared(prep: Prepared, progress=None, timeout: float | None = None):
+def run_prepared(prep: Prepared, progress=None, timeout: float | None = None, integrator=None):
     """Integrate a prepared scenario; returns (SimulationResult, Outcome).
 
     `timeout`: wall-clock seconds for the integration; when they run out the result holds
     what was computed, with status 'timeout'. Ctrl-C gives status 'interrupted', wherever it
     lands (see bgc.interrupts): the signals are then still built from what was computed.
+    `integrator`: a replacement for integrate_ode with its signature (the compiled backend's).
     """
     from . import interrupts
     from .results import SimulationResult
@@ -781,8 +782,9 @@ def run_prepared(prep: Prepared, progress=None, timeout: float | None = None):
         blind = audit and not hasattr(mod, "audit_jac")
         atol = np.concatenate([np.full(len(prep.x0), s.atol), [np.inf, np.inf]]) if blind else s.atol
         if fun is not None:
-            outcome = integrate_ode(fun, jac, prep.t_eval[0], y0, prep.t_eval, bps, s.method, s.rtol, atol,
-                                    s.max_step, s.first_step, progress, names, hybrid, timeout)
+            outcome = (integrator or integrate_ode)(fun, jac, prep.t_eval[0], y0, prep.t_eval, bps, s.method,
+                                                    s.rtol, atol, s.max_step, s.first_step, progress, names,
+                                                    hybrid, timeout)
         wall = _time.perf_counter() - wall
         # what was computed is turned into signals whatever happens now: Ctrl-C only marks it
         with interrupts.deferred():

@@ -19,6 +19,7 @@ def simulate(
     timeout: Optional[float] = typer.Option(None, "--timeout", help="wall-clock limit [s] for the integration; "
                                             "when it runs out the partial results are written (exit 4)"),
     quiet: bool = typer.Option(False, "--quiet", "-q", help="no progress bar, no summary"),
+    backend: str = typer.Option("python", "--backend", help="python (scipy) or c (generated C + SUNDIALS CVODE)"),
 ) -> None:
     """Simulate a scenario and write HDF5 results (outputs/<scenario>.h5 by default).
 
@@ -30,6 +31,8 @@ def simulate(
     from ..errors import UsageError
     if timeout is not None and not (timeout > 0 and timeout < float("inf")):
         raise UsageError(f"--timeout must be a positive number of seconds, got {timeout}")
+    if backend not in ("python", "c"):
+        raise UsageError(f"--backend must be 'python' or 'c', got '{backend}'")
     with interrupts.handled():
         try:
             interrupts.hook("startup")
@@ -47,7 +50,7 @@ def simulate(
             print(f"{scenario}: error[BGC602]: simulation interrupted during start-up"
                   + (f"; an empty result marked interrupted was written to {path}" if path else ""), file=sys.stderr)
             raise typer.Exit(130)
-        result, outcome = _run(sim, prep, quiet, timeout)
+        result, outcome = _run(sim, prep, quiet, timeout, backend)
         path = sim.write_marked(result, target, outcome)
     prov = result.provenance
     if outcome.status != "success":
@@ -67,7 +70,7 @@ def simulate(
                   f"(relative {b['relative_residual']:.2g})")
 
 
-def _run(sim, prep, quiet: bool, timeout):
+def _run(sim, prep, quiet: bool, timeout, backend: str = "python"):
     """run_prepared with a progress bar on a terminal."""
     show = not quiet and sys.stderr.isatty()
     progress_cb, bar = None, None
@@ -82,6 +85,9 @@ def _run(sim, prep, quiet: bool, timeout):
         def progress_cb(t):
             bar.update(task, completed=t - t0, t=t)
     try:
+        if backend == "c":
+            from ..backends.sundials import run_prepared_c
+            return run_prepared_c(prep, progress_cb, timeout)
         return sim.run_prepared(prep, progress_cb, timeout)
     finally:
         if bar is not None:
@@ -132,3 +138,6 @@ def export_equations(
         print(f"wrote {output}")
     else:
         sys.stdout.write(text)
+
+
+from . import export_c as _export_c  # noqa: E402,F401 - registers `bgc export c` and `bgc export fmu`
