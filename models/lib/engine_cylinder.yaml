@@ -74,14 +74,18 @@
 # the ports above, this traps about 0.12 g of fresh charge of the 0.6 g the cylinder
 # could hold, and the engine barely sustains its own friction. Real two-strokes
 # deliver the charge from a crankcase or blower pump; here the inlet's upstream state
-# is P_s, T_s (defaults 1.3 bar, T_0), a pressure source: the pump and its work are not
+# is P_s, T_s (defaults 1.5 bar, T_0), a pressure source: the pump and its work are not
 # modelled (the enthalpy ṁ_i C_p T_s enters the gas as Eq. 6.33 says). Setting
 # P_s = P_0 restores the chapter's intake.
 #
 # Fuel (Eq. 6.38, §1.8.4). ṁ_f = α ṁ_i with α the fuel-air ratio (an input: the
-# throttle sets it, §1.8.3). m_f is an integrator, reset to zero when the exhaust
-# port opens (the chapter: "any unburnt fuel is discarded completely with the
-# exhaust", the state reset "every time after the exhaust"). Documented choice:
+# throttle sets it, §1.8.3). m_f is an integrator reset to zero at the end of each
+# combustion window (the chapter resets it "every time after the exhaust": "any
+# unburnt fuel is discarded completely with the exhaust"). Between the end of the
+# burn and the opening of the inlet port no charge enters, so resetting at the end
+# of the burn (while the burn ends before θ = theta_IO, i.e. below about 1000 rad/s)
+# gives the same m_f as resetting at the exhaust, with one event less per cylinder
+# and revolution (each event restarts the implicit solver). Documented choice:
 # while both ports are open the charge that leaves through the exhaust takes its
 # fuel with it in proportion to the fuel's mass fraction, ṁ_f = α ṁ_i − (m_f/m) ṁ_o
 # (the chapter's single zone; without it fuel short-circuited to the exhaust would
@@ -137,8 +141,8 @@ parameters:
           source: "§1.11: successive cylinders of the V8 at 45° steps"}
   R_p:   {value: 27.0, unit: N*s/m, description: "viscous piston-cylinder friction R_P (Eq. 6.25), heat to the block (RS)",
           source: "estimate: the friction work per revolution, ≈ R_p ω π r², equals 0.5 bar × V_s at 1500 rpm, about half (the piston assembly's share) of the friction mean effective pressure fmep ≈ 1.2 bar there (Heywood 1988, §13.6: fmep = 0.97 + 0.15 N/1000 + 0.05 (N/1000)² bar)"}
-  P_s:   {value: 1.3e5, unit: Pa, description: "scavenge pressure upstream of the inlet port (P_0 in the chapter's Eq. 6.28)",
-          source: "crankcase- or blower-scavenged two-strokes deliver the charge at 1.2-1.5 bar (of the order of Heywood 1988, §6.6); 1.3 bar chosen for this example; P_s = P_0 gives the chapter's Eq. 6.28", latex: "P_{s}"}
+  P_s:   {value: 1.5e5, unit: Pa, description: "scavenge pressure upstream of the inlet port (P_0 in the chapter's Eq. 6.28)",
+          source: "crankcase- or blower-scavenged two-strokes deliver the charge at 1.2-1.5 bar (of the order of Heywood 1988, §6.6); 1.5 bar chosen for this example; P_s = P_0 gives the chapter's Eq. 6.28", latex: "P_{s}"}
   T_s:   {value: 288.15, unit: K, description: "temperature upstream of the inlet port (T_0 in Eq. 6.28, 6.33)",
           source: "the charge at ambient temperature (the chapter's T_0)", latex: "T_{s}"}
   Cd_i:  {value: 0.7, unit: "1", description: "discharge coefficient of the inlet port, fully open",
@@ -165,8 +169,8 @@ parameters:
           source: "SI engines at lean to stoichiometric mixtures burn 95-98 % of the fuel (Heywood 1988, §4.9.4); the chapter's map [24] is not given"}
   theta_t: {value: 0.0349066, unit: rad, description: "crank angle θ_t at which combustion starts, just after TDC (2°, Eq. 6.39)",
             source: "chapter §1.8.4 (\"just passed the top dead center\"); 2° chosen for this example"}
-  dt_burn: {value: 0.002, unit: s, description: "combustion duration Δt (Eq. 6.39)",
-            source: "chapter: a short, near-impulse window; 2 ms is 18° of crank at 1500 rpm, shorter than the 30-60° of real burns (Heywood 1988, §9.2), as the chapter assumes"}
+  dt_burn: {value: 0.001, unit: s, description: "combustion duration Δt (Eq. 6.39)",
+            source: "chapter: a short, near-impulse window; 1 ms is 9° of crank at 1500 rpm and 25° at 4000 rpm, shorter than the 30-60° of real burns (Heywood 1988, §9.2), as the chapter assumes; chosen for this example"}
 signals:
   gam:   {type: function, expr: "1 + Rg/Cv", description: "γ = C_p/C_v = 1 + R/C_v"}
   P_cr:  {type: function, expr: "(2/(gam + 1))**(gam/(gam - 1))", description: "critical pressure ratio, Eq. 6.26 corrected"}
@@ -196,7 +200,7 @@ signals:
   psi_i: {type: function, expr: "Pr_i**(2/gam) - Pr_i**((gam + 1)/gam)", description: "bracket of Eq. 6.28, corrected"}
   psi_o: {type: function, expr: "Pr_o**(2/gam) - Pr_o**((gam + 1)/gam)", description: "bracket of Eq. 6.29, corrected"}
   m_f:   {type: integrator, input: "alpha*port_i.f - m_f.x/m_gas*port_o.f",
-          description: "fuel in the cylinder m_f (Eq. 6.38), reset when the exhaust port opens [kg]"}
+          description: "fuel in the cylinder m_f (Eq. 6.38), reset at the end of each burn [kg]"}
   Q_c:   {type: function, expr: "burning*eta_c*m_f.x*q_hc/dt_burn", description: "combustion heat release rate (Eq. 6.39) [W]"}
 discrete:
   burning: {initial: 0, description: "1 inside the combustion window"}
@@ -204,10 +208,8 @@ discrete:
 events:
   ignite:    {when: "sin(th - theta_t)", direction: rising, set: {burning: 1, t_ign: t},
               description: "θ passes θ_t just after TDC: combustion window opens (Eq. 6.39)"}
-  burnt:     {when: "t - t_ign - dt_burn", direction: rising, set: {burning: 0},
-              description: "Δt after ignition: combustion window closes"}
-  scavenge:  {when: "x_p - x_EO", direction: rising, set: {m_f.x: 0},
-              description: "exhaust port opens: the fuel count restarts (the chapter's reset after the exhaust)"}
+  burnt:     {when: "t - t_ign - dt_burn", direction: rising, set: {burning: 0, m_f.x: 0},
+              description: "Δt after ignition: combustion window closes, the fuel is burnt and its count restarts"}
 elements:
   crank:    {type: MTF,
              ratio: "r_crank*((r_crank/l_rod)*sin(2*th)/(2*sqrt(1 - (r_crank/l_rod)**2*sin(th)**2)) + sin(th))",

@@ -24,8 +24,8 @@ import pytest
 R, CV, P0, T0 = 287.0, 718.0, 101325.0, 288.15
 CP, GAMMA = CV + R, 1 + R / CV
 R_CRANK, L_ROD, A_P, V_C = 0.043, 0.143, 5.808805e-3, 5.55064e-5
-P_S, T_S, LAM_GB, R_P = 1.3e5, 288.15, 12.0, 27.0
-ETA, Q_HC, DT_BURN = 0.95, 44.40e6, 0.002
+P_S, T_S, LAM_GB, R_P = 1.5e5, 288.15, 12.0, 27.0
+ETA, Q_HC, DT_BURN = 0.95, 44.40e6, 0.001
 
 
 def trap(y, x):
@@ -82,7 +82,8 @@ def test_first_law_over_a_revolution(run_scenario, scenario):
     """Heat released − indicated work − heat to the block + net enthalpy in = ΔE of
     the gas, over each full revolution after the first, to 2e-4 of the energy that
     crosses the boundary (the larger of Q_c and the enthalpy carried in; measured
-    below 3e-5): the trapezoidal rule over samples 2e-5 s (0.2° of crank) apart is
+    below 3e-5; every second sample only: 5e-5, every fourth: 2e-4): the trapezoidal
+    rule over samples 2e-5 s (0.2° of crank) apart is
     the error, at the kinks of the port areas and of the combustion window, not
     the solver (rtol 1e-8)."""
     r = run_scenario(scenario)
@@ -123,8 +124,8 @@ def test_indicated_work_is_crank_work_plus_friction(run_scenario, scenario):
 def test_motored_loop_has_negative_work(run_scenario):
     """No fuel: from the second revolution on, the P-V loop's net work is negative
     (the gas takes work from the crank to pump the charge through the ports and
-    loses heat to the block; measured −31 J, then settling at −14.5 J per revolution),
-    the peak pressure is the compression pressure (about 17.6 bar) and no heat is
+    loses heat to the block; measured −25 J, then settling at −18.1 J per revolution),
+    the peak pressure is the compression pressure (about 20.9 bar) and no heat is
     released."""
     r = run_scenario("engine/single_cylinder_motored.yaml")
     assert np.max(np.abs(sig(r, "cyl.Q_c"))) < 1e-6  # W: m_f is round-off without fuel
@@ -144,17 +145,17 @@ def test_ports_pass_flow_only_in_their_own_direction(run_scenario):
 
 def test_peak_pressure_at_30_percent_throttle(run_scenario):
     """30 % throttle (α = 0.024), no load, from 1500 rpm: after the first firing the
-    peak pressure per revolution is 30-38 bar (measured 38.3 bar in the first firing
-    revolution, then 34 bar falling to 31.7 bar as the speed rises and the fixed 2 ms
-    burn moves later in the expansion). The chapter's V8 reaches about 40 bar at
-    steady no-load idle; its parameters (Table 6.1) are lost, so the check is the
-    order of magnitude: 25 to 55 bar. The loop delivers positive work and the crank
-    accelerates (no load)."""
+    peak pressure per revolution is 49-56 bar (measured 55.7 bar in the first firing
+    revolution, then 51.5 bar falling to 49.6 bar as the speed rises from 164 to
+    184 rad/s and the fixed 1 ms burn moves later in the expansion). The chapter's
+    V8 reaches about 40 bar at steady no-load speed; its parameters (Table 6.1) are
+    lost, so the check is the order of magnitude: 30 to 70 bar. The loop delivers
+    positive work and the crank accelerates (no load)."""
     r = run_scenario("engine/single_cylinder_firing.yaml")
     P, V = sig(r, "cyl.P_gas"), sig(r, "cyl.V_gas")
     for k in range(1, 6):
         sel = revolution(r, k)
-        assert 25e5 < P[sel].max() < 55e5
-        assert trap(P[sel], V[sel]) > 100
+        assert 30e5 < P[sel].max() < 70e5
+        assert trap(P[sel], V[sel]) > 150
     w = sig(r, "flywheel.f")
     assert w[-1] > w[0]
