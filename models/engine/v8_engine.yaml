@@ -67,8 +67,8 @@ parameters:
   throttle: {value: 0.3, unit: "1", description: "throttle setting (30 %, §1.12)", source: "chapter §1.12"}
   alpha_max: {value: 0.08, unit: "1", description: "fuel-air ratio at full throttle (≈ 1/12.5, a rich full-load mixture)",
               source: "Heywood 1988, §7.1 (maximum-power mixtures about 12-13 air-fuel ratio); chosen for this example"}
-  alpha_start: {value: 0.08, unit: "1", description: "fuel-air ratio while the starter runs (cold-start enrichment)",
-                source: "chapter §1.12: high fuel at start-up; chosen for this example"}
+  alpha_start: {value: 0.048, unit: "1", description: "fuel-air ratio while the starter runs (start-up enrichment)",
+                source: "chapter §1.12: high fuel at start-up; twice the regulated 0.3·0.08, chosen for this example (with 0.08 the first firings reach 140 bar and 5000 K)"}
   C_b:     {value: 36800.0, unit: J/K, description: "heat capacity of the engine block (8 × the single cylinder's 4600 J/K)",
             source: "80 kg of cast iron, c_p ≈ 0.46 kJ/(kg K) (Çengel & Boles, Table A-3); chosen for this example"}
   lam_ba:  {value: 160.0, unit: W/K, description: "block-to-air heat transfer coefficient (8 × 20 W/K, Eq. 6.37)",
