@@ -25,6 +25,8 @@ import cProfile
 import pstats
 import statistics
 import time
+
+import sympy as sp
 from pathlib import Path
 
 from bgc.api import load_model
@@ -55,9 +57,10 @@ def compile_once() -> dict:
     t["size"] = {"elements": len(graph.elements) if hasattr(graph, "elements") else "?",
                  "bonds": len(graph.bonds) if hasattr(graph, "bonds") else "?",
                  "states": len(eqs.states),
-                 "assignments": len(getattr(se, "assignments", ()) or ()),
-                 "jacobian entries": len(getattr(se, "jacobian", ()) or ()),
-                 "source lines": gm.source.count("\n")}
+                 "compact assignments": len(se.compact),
+                 "jacobian entries": len(se.jacobian),
+                 "jacobian operations": sum(sp.count_ops(e) for _, _, e in se.jacobian),
+                 "source lines": gm.source.count("\n"), "source bytes": len(gm.source)}
     return t
 
 
@@ -76,18 +79,18 @@ def simulate_once(t_end: float, profile: bool):
 
 
 def where_time_goes(pr) -> None:
+    """Cumulative time of the generated functions (with the math they call) against the whole run."""
     st = pstats.Stats(pr)
-    groups = {"generated rhs": 0.0, "generated Jacobian": 0.0, "audit powers": 0.0, "event guards": 0.0}
+    names = {"rhs": "generated rhs", "jac": "generated Jacobian", "audit_powers": "audit powers",
+             "event_guards": "event guards"}
+    groups = dict.fromkeys(names.values(), 0.0)
     total = 0.0
-    for (file, _, name), (_, _, tt, _, _) in st.stats.items():
+    for (file, _, name), (_, _, tt, ct, _) in st.stats.items():
         total += tt
-        if "bgc" in file and file.endswith(".py") and ".cache" in file or "generated" in file:
-            key = {"rhs": "generated rhs", "jac": "generated Jacobian", "audit_powers": "audit powers",
-                   "event_guards": "event guards"}.get(name)
-            if key:
-                groups[key] += tt
+        if "bgc" in file and name in names and "simulate.py" not in file:
+            groups[names[name]] += ct
     rest = total - sum(groups.values())
-    print("  where the time goes (profiled run, own time):")
+    print("  where the time goes (profiled run; profiling inflates the times, the shares are what counts):")
     for k, v in list(groups.items()) + [("everything else (scipy Radau, LU, dense output, bgc loop)", rest)]:
         print(f"    {k:<58} {v:7.2f} s  {100 * v / total:5.1f} %")
 

@@ -19,7 +19,7 @@
 # when the crank compresses the gas; the load torque absorbs tau_load·ω.
 #
 # Plots (after `python -m bgc simulate models/engine/single_cylinder_firing.yaml`):
-#   python -m bgc plot outputs/single_cylinder_firing.h5 cyl.P_gas --x cyl.V_gas   (P-V loop)
+#   python -m bgc plot outputs/single_cylinder_firing.h5 cyl.P_bar --x cyl.V_cm3 --from 0.25   (P-V loop)
 #   python -m bgc plot outputs/single_cylinder_firing.h5 flywheel.f cyl.P_gas cyl.T_b
 bgc: 1
 model: single_cylinder

@@ -43,10 +43,10 @@
 # models refine it), speed out = speed in / ratio.
 #
 # Plots (after `python -m bgc simulate models/engine/v8_start.yaml`):
-#   python -m bgc plot outputs/v8_start.h5 flywheel.f
-#   python -m bgc plot outputs/v8_start.h5 cyl1.P_gas cyl2.P_gas
-#   python -m bgc plot outputs/v8_start.h5 cyl1.P_gas cyl5.P_gas --x cyl1.V_gas        (P-V diagram, Fig. 6.25b)
-#   python -m bgc plot outputs/v8_start.h5 starter_torque engine_torque
+#   python -m bgc plot outputs/v8_start.h5 rpm --to 0.6                        (crank speed, Fig. 6.24b)
+#   python -m bgc plot outputs/v8_start.h5 cyl1.P_bar cyl2.P_bar --to 0.4        (pressures of two cylinders, Fig. 6.24a)
+#   python -m bgc plot outputs/v8_start.h5 cyl1.P_bar --x cyl1.V_cm3 --from 1.9     (steady P-V loop, Fig. 6.25b)
+#   python -m bgc plot outputs/v8_start.h5 starter_torque engine_torque --to 0.6 (torques, Fig. 6.24b)
 bgc: 1
 model: v8_engine
 description: >

@@ -71,8 +71,8 @@
 # Scavenge pressure (a documented departure). The chapter's inlet draws from the
 # atmosphere (P_0, T_0 in Eq. 6.28, 6.33). A two-stroke whose inlet is at P_0 can take
 # in charge only while the descending piston holds P below P_0, after blow-down; with
-# the ports above, this traps about 0.12 g of fresh charge of the 0.6 g the cylinder
-# could hold, and the engine barely sustains its own friction. Real two-strokes
+# the ports above, a run at 1500 rpm trapped about 0.12 g of fresh charge of the 0.6 g
+# the cylinder could hold, and the engine barely sustains its own friction. Real two-strokes
 # deliver the charge from a crankcase or blower pump; here the inlet's upstream state
 # is P_s, T_s (defaults 1.5 bar, T_0), a pressure source: the pump and its work are not
 # modelled (the enthalpy ṁ_i C_p T_s enters the gas as Eq. 6.33 says). Setting
@@ -83,7 +83,7 @@
 # combustion window (the chapter resets it "every time after the exhaust": "any
 # unburnt fuel is discarded completely with the exhaust"). Between the end of the
 # burn and the opening of the inlet port no charge enters, so resetting at the end
-# of the burn (while the burn ends before θ = theta_IO, i.e. below about 1000 rad/s)
+# of the burn (while the burn ends before θ = theta_IO, i.e. below about 2000 rad/s)
 # gives the same m_f as resetting at the exhaust, with one event less per cylinder
 # and revolution (each event restarts the implicit solver). Documented choice:
 # while both ports are open the charge that leaves through the exhaust takes its
@@ -94,7 +94,7 @@
 # Combustion (Eq. 6.39). Q̇_c = η m_f q_hc/Δt for Δt after the crank passes θ_t just
 # after TDC. The window is kept by two events: `ignite` when θ crosses θ_t (every
 # revolution: sin(θ − θ_t) rising) sets burning = 1 and t_ign = t; `burnt` at
-# t = t_ign + Δt sets burning = 0. Exactly η m_f q_hc is released per cycle (the
+# t = t_ign + Δt sets burning = 0 and m_f = 0. Exactly η m_f q_hc is released per cycle (the
 # ports are shut and m_f constant during the window); the chapter's crank window
 # θ_t < θ < θ_t + Δt θ̇ is the same interval at constant speed. η is a constant
 # (the chapter's efficiency map [24] is not given).
@@ -195,6 +195,8 @@ signals:
   P_gas: {type: function, expr: "chamber.m.e", description: "cylinder pressure (Eq. 6.23) [Pa]"}
   T_gas: {type: function, expr: "chamber.E.e", description: "gas temperature (Eq. 6.22) [K]"}
   T_b:   {type: function, expr: "ring_friction.heat.e", description: "block temperature seen at the heat port [K]"}
+  P_bar: {type: function, expr: "P_gas/1e5", description: "cylinder pressure in bar (for P-V plots) [bar]"}
+  V_cm3: {type: function, expr: "V_gas*1e6", description: "cylinder volume in cm³ (for P-V plots) [cm^3]"}
   Pr_i:  {type: function, expr: "if_(P_gas/P_s > P_cr, P_gas/P_s, P_cr)", description: "inlet pressure ratio P/P_s (Eq. 6.27)"}
   Pr_o:  {type: function, expr: "if_(P_0/P_gas > P_cr, P_0/P_gas, P_cr)", description: "exhaust pressure ratio (Eq. 6.27)"}
   psi_i: {type: function, expr: "Pr_i**(2/gam) - Pr_i**((gam + 1)/gam)", description: "bracket of Eq. 6.28, corrected"}

@@ -61,7 +61,7 @@ import math
 import numpy
 
 MODEL = 'single_cylinder'
-MODEL_SHA256 = '350f56458c5e7b97dd98eca307da898319ec37424dd499c066628f9a9fa0b2e0'
+MODEL_SHA256 = '9ac8c61956c5ba496108e6f9ea181645ddea0bf4e6187604e1b95c5ea37fb731'
 BGC_VERSION = '0.1.0'
 CODEGEN_VERSION = 2
 STATES = ('flywheel.p', 'block.q', 'cyl.chamber.m.q', 'cyl.chamber.V.q', 'cyl.chamber.E.q', 'flywheel.q', 'cyl.m_f.x')
@@ -181,7 +181,7 @@ def jac(t, x, u, p):
     return _J
 
 
-SIGNALS = ('flywheel.f', 'b1.f', 'b2.f', 'b3.f', 'b4.f', 'bearing.f', 'bearing.e', 'b2.e', 'load.e', 'b3.e', 'cyl.crankcase.e', 'cyl.b2.e', 'cyl.crank.in.f', 'cyl.theta', 'cyl.th', 'cyl.crank.out.f', 'cyl.b1.f', 'cyl.b3.f', 'cyl.ring_friction.port.f', 'cyl.ring_friction.port.e', 'cyl.b3.e', 'cyl.V_0', 'cyl.m_0', 'cyl.E_0', 'cyl.chamber.V.e', 'cyl.b_V.e', 'cyl.piston.out.e', 'cyl.piston.in.e', 'cyl.b4.e', 'cyl.b1.e', 'cyl.crank.out.e', 'cyl.crank.in.e', 'b4.e', 'b1.e', 'flywheel.e', 'load.f', 'block.e', 'b6.e', 'b5.e', 'b7.e', 'cooling.f', 'b7.f', 'cyl.b19.e', 'cyl.ring_friction.heat.e', 'cyl.ring_friction.heat.f', 'cyl.b19.f', 'cyl.chamber.E.e', 'cyl.heat_in.f', 'cyl.b20.f', 'b5.f', 'b6.f', 'block.f', 'cooling.e', 'cyl.b2.f', 'cyl.b4.f', 'cyl.crankcase.f', 'cyl.piston.in.f', 'cyl.piston.out.f', 'cyl.b_V.f', 'cyl.chamber.m.e', 'cyl.b_m.e', 'cyl.intake.e', 'cyl.b6.e', 'cyl.b8.e', 'cyl.b7.e', 'cyl.port_i.e', 'cyl.gam', 'cyl.x_p', 'cyl.x_IO', 'cyl.u_i', 'cyl.P_cr', 'cyl.P_gas', 'cyl.Pr_i', 'cyl.psi_i', 'cyl.port_i.f', 'cyl.b7.f', 'cyl.b8.f', 'cyl.b10.e', 'cyl.exhaust.e', 'cyl.b12.e', 'cyl.b11.e', 'cyl.port_o.e', 'cyl.x_EO', 'cyl.u_o', 'cyl.T_gas', 'cyl.Pr_o', 'cyl.psi_o', 'cyl.port_o.f', 'cyl.b11.f', 'cyl.b10.f', 'cyl.b_m.f', 'cyl.chamber.m.f', 'cyl.chamber.V.f', 'cyl.b_E.e', 'cyl.work.f', 'cyl.b13.f', 'cyl.enthalpy_i.f', 'cyl.b14.f', 'cyl.enthalpy_o.f', 'cyl.b15.f', 'cyl.Q_c', 'cyl.combustion.f', 'cyl.b16.f', 'cyl.to_block.f', 'cyl.b17.f', 'cyl.b_E.f', 'cyl.chamber.E.f', 'cyl.b6.f', 'cyl.intake.f', 'cyl.b12.f', 'cyl.exhaust.f', 'cyl.b13.e', 'cyl.b14.e', 'cyl.b15.e', 'cyl.b16.e', 'cyl.b17.e', 'cyl.work.e', 'cyl.enthalpy_i.e', 'cyl.enthalpy_o.e', 'cyl.combustion.e', 'cyl.to_block.e', 'cyl.b20.e', 'cyl.heat_in.e', 'cyl.alpha', 'cyl.m_gas', 'cyl.V_gas', 'cyl.E_gas', 'cyl.T_b', 'cyl.m_f')
+SIGNALS = ('flywheel.f', 'b1.f', 'b2.f', 'b3.f', 'b4.f', 'bearing.f', 'bearing.e', 'b2.e', 'load.e', 'b3.e', 'cyl.crankcase.e', 'cyl.b2.e', 'cyl.crank.in.f', 'cyl.theta', 'cyl.th', 'cyl.crank.out.f', 'cyl.b1.f', 'cyl.b3.f', 'cyl.ring_friction.port.f', 'cyl.ring_friction.port.e', 'cyl.b3.e', 'cyl.V_0', 'cyl.m_0', 'cyl.E_0', 'cyl.chamber.V.e', 'cyl.b_V.e', 'cyl.piston.out.e', 'cyl.piston.in.e', 'cyl.b4.e', 'cyl.b1.e', 'cyl.crank.out.e', 'cyl.crank.in.e', 'b4.e', 'b1.e', 'flywheel.e', 'load.f', 'block.e', 'b6.e', 'b5.e', 'b7.e', 'cooling.f', 'b7.f', 'cyl.b19.e', 'cyl.ring_friction.heat.e', 'cyl.ring_friction.heat.f', 'cyl.b19.f', 'cyl.chamber.E.e', 'cyl.heat_in.f', 'cyl.b20.f', 'b5.f', 'b6.f', 'block.f', 'cooling.e', 'cyl.b2.f', 'cyl.b4.f', 'cyl.crankcase.f', 'cyl.piston.in.f', 'cyl.piston.out.f', 'cyl.b_V.f', 'cyl.chamber.m.e', 'cyl.b_m.e', 'cyl.intake.e', 'cyl.b6.e', 'cyl.b8.e', 'cyl.b7.e', 'cyl.port_i.e', 'cyl.gam', 'cyl.x_p', 'cyl.x_IO', 'cyl.u_i', 'cyl.P_cr', 'cyl.P_gas', 'cyl.Pr_i', 'cyl.psi_i', 'cyl.port_i.f', 'cyl.b7.f', 'cyl.b8.f', 'cyl.b10.e', 'cyl.exhaust.e', 'cyl.b12.e', 'cyl.b11.e', 'cyl.port_o.e', 'cyl.x_EO', 'cyl.u_o', 'cyl.T_gas', 'cyl.Pr_o', 'cyl.psi_o', 'cyl.port_o.f', 'cyl.b11.f', 'cyl.b10.f', 'cyl.b_m.f', 'cyl.chamber.m.f', 'cyl.chamber.V.f', 'cyl.b_E.e', 'cyl.work.f', 'cyl.b13.f', 'cyl.enthalpy_i.f', 'cyl.b14.f', 'cyl.enthalpy_o.f', 'cyl.b15.f', 'cyl.Q_c', 'cyl.combustion.f', 'cyl.b16.f', 'cyl.to_block.f', 'cyl.b17.f', 'cyl.b_E.f', 'cyl.chamber.E.f', 'cyl.b6.f', 'cyl.intake.f', 'cyl.b12.f', 'cyl.exhaust.f', 'cyl.b13.e', 'cyl.b14.e', 'cyl.b15.e', 'cyl.b16.e', 'cyl.b17.e', 'cyl.work.e', 'cyl.enthalpy_i.e', 'cyl.enthalpy_o.e', 'cyl.combustion.e', 'cyl.to_block.e', 'cyl.b20.e', 'cyl.heat_in.e', 'cyl.alpha', 'cyl.m_gas', 'cyl.V_gas', 'cyl.E_gas', 'cyl.T_b', 'cyl.P_bar', 'cyl.V_cm3', 'cyl.m_f')
 
 
 def signals(t, _X, _U, p):
@@ -241,6 +241,8 @@ def signals(t, _X, _U, p):
     cyl__m_gas = cyl__chamber__m__q + cyl__m_0
     cyl__V_gas = cyl__V_0 + cyl__chamber__V__q
     cyl__E_gas = cyl__E_0 + cyl__chamber__E__q
+    cyl__P_bar = 1.0e-5*cyl__chamber__m__e
+    cyl__V_cm3 = 1000000.0*cyl__V_gas
     _out = {}
     _out['flywheel.f'] = _full * (flywheel__f)
     _out['b1.f'] = _full * (flywheel__f)
@@ -370,6 +372,8 @@ def signals(t, _X, _U, p):
     _out['cyl.V_gas'] = _full * (cyl__V_gas)
     _out['cyl.E_gas'] = _full * (cyl__E_gas)
     _out['cyl.T_b'] = _full * (block__e)
+    _out['cyl.P_bar'] = _full * (cyl__P_bar)
+    _out['cyl.V_cm3'] = _full * (cyl__V_cm3)
     _out['cyl.m_f'] = _full * (cyl__m_f__x)
     return _out
 
