@@ -13,8 +13,9 @@ instances of models/lib/engine_cylinder.yaml) against relations written out here
   speeds up, the speed then settles, and in steady state all cylinders run the same
   P-V loop.
 
-The unmarked tests run the first 0.3 s (start-up and starter cut-off, about 10 s of
-CPU); the slow test runs the whole 2 s scenario (about 80 s of CPU).
+The unmarked tests share one run of the first 0.4 s (start-up, first firings, starter
+cut-off at 0.29 s; about 6 s of CPU after the model's compilation, about 11 s); the
+slow test runs the whole 2 s scenario (about 70 s of CPU).
 """
 from __future__ import annotations
 
@@ -27,7 +28,7 @@ R_CRANK, L_ROD, A_P, V_C = 0.043, 0.143, 5.808805e-3, 5.55064e-5
 P_S, T_S, LAM_GB = 1.5e5, 288.15, 12.0
 ETA, Q_HC = 0.95, 44.40e6
 J_FW, B_CRANK = 0.4, 0.1
-SHORT = 0.3
+SHORT = 0.4
 CYLS = range(1, 9)
 
 
@@ -71,7 +72,7 @@ def test_cylinders_start_from_their_piston_positions(start):
 
 def test_every_cylinder_follows_the_crank(start):
     """V_k(t) = V_c + A_P x(θ + φ_k) for the recorded crank angle θ, to 1e-6 V_c (the
-    integrated volume against the integrated angle at rtol 1e-6; measured 2e-8)."""
+    integrated volume against the integrated angle at rtol 1e-6; measured 3.5e-7)."""
     r = start
     th = sig(r, "flywheel.q")
     for k in CYLS:
@@ -101,7 +102,8 @@ def test_starter_runs_three_cycles_and_the_driveline_stays_at_rest(start):
 def test_crankshaft_momentum_balance(start):
     """J_fw (ω(t2) − ω(t1)) = ∫(τ_starter + τ_engine − b ω) dt over 0.05 s windows, to
     1e-3 of ∫|τ| dt (trapezoidal rule over 1e-4 s samples of torques that swing by
-    hundreds of N m within a few degrees of crank; measured below 2e-4)."""
+    hundreds of N m within a few degrees of crank; measured 2.1e-4 in the first window,
+    where the starter's torque falls from 4 kN m within milliseconds, 3e-5 after it)."""
     r = start
     t, w = r.time, sig(r, "flywheel.f")
     tau = sig(r, "starter_torque") + sig(r, "engine_torque") - B_CRANK * w
@@ -129,8 +131,8 @@ def cylinder_first_law(r, k, sel):
 def test_first_law_of_each_cylinder(start):
     """For every cylinder, over its last full revolution of the run (from its own
     BDC to BDC, so that no burn is cut), ΔE = Q_c − ∮P dV − Q_gb + net enthalpy in, to
-    5e-3 of the energy crossing the boundary (trapezoidal rule over 1e-4 s samples,
-    up to 2.5° of crank at the end of the run; measured below 1e-3)."""
+    2e-3 of the energy crossing the boundary (trapezoidal rule over 1e-4 s samples,
+    up to 1.7° of crank at the end of the run; measured below 2.5e-4)."""
     r = start
     th = sig(r, "flywheel.q")
     for k in CYLS:
@@ -139,7 +141,7 @@ def test_first_law_of_each_cylinder(start):
         sel = (own >= 2 * np.pi * (n - 1)) & (own <= 2 * np.pi * n)
         res, scale = cylinder_first_law(r, k, sel)
         assert scale > 100
-        assert abs(res) < 5e-3 * scale, (k, res, scale)
+        assert abs(res) < 2e-3 * scale, (k, res, scale)
 
 
 def peak_times(r, k):
@@ -157,7 +159,8 @@ def peak_times(r, k):
 def test_gap_between_pressure_peaks_shrinks_as_the_engine_speeds_up(start):
     """The chapter's d_1 (Fig. 6.24a): the time from a pressure peak of cylinder 1 to
     the next of cylinder 2 (45° of crank later) is large in the first firing cycles
-    and shrinks as the speed rises: the last gap of the run is below half the first."""
+    and shrinks as the speed rises: the last gap of the run is below half the first
+    (measured 8.6 ms in the first firing cycle, 2.8 ms at 0.4 s)."""
     r = start
     p1, p2 = peak_times(r, 1), peak_times(r, 2)
     gaps = [p2[p2 > a][0] - a for a in p1 if np.any(p2 > a)]
