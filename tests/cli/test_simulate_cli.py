@@ -22,7 +22,9 @@ LOOP = MODELS / "examples" / "algebraic_loop_step.yaml"
 
 
 def _is_scenario(path: Path) -> bool:
-    return any(line.startswith("scenario:") for line in path.read_text(encoding="utf-8").splitlines())
+    lines = path.read_text(encoding="utf-8").splitlines()
+    # a sweep file names a scenario too, but is run by `bgc sweep` (tests/cli/test_sweep_cli.py)
+    return any(line.startswith("scenario:") for line in lines) and not any(line.startswith("sweep:") for line in lines)
 
 
 SCENARIOS = sorted(p for p in MODELS.rglob("*.yaml") if _is_scenario(p))

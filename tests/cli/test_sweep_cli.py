@@ -61,7 +61,7 @@ def test_usage_errors(tmp_path, capsys):
     assert rc == 2 and "FROM:TO:NUM" in err
     rc, _, err = run(capsys, "sweep", BUMP, "--list", "ks=1,2", "--record", "body.ff", "-o", tmp_path / "x.nc")
     assert rc == 2 and "does not record 'body.ff'" in err
-    sweep_file = ROOT / "studies" / "quarter_car_ride_map.yaml"
+    sweep_file = ROOT / "models" / "studies" / "quarter_car_ride_map.yaml"
     rc, _, err = run(capsys, "sweep", sweep_file, "--grid", "ks=1,2")
     assert rc == 2 and "is a sweep file" in err
 

@@ -148,7 +148,7 @@ def test_sweep_schema_matches_code_and_the_study_validates():
     from bgc.schema import schema_text
     committed = (ROOT / "schemas" / sw.SWEEP_SCHEMA_FILE).read_text(encoding="utf-8")
     assert committed == schema_text(sw.sweep_json_schema()), "schemas/ is stale: run `bgc schema`"
-    study = sw.load_sweep(ROOT / "studies" / "quarter_car_ride_map.yaml")
+    study = sw.load_sweep(ROOT / "models" / "studies" / "quarter_car_ride_map.yaml")
     assert study.grid is not None and set(study.summary) == {"body_acc_rms", "tyre_load_rms"}
 
 
