@@ -79,13 +79,28 @@ def fast_diff(expr: sp.Expr, s: sp.Symbol) -> sp.Expr:
         return sp.Piecewise((fast_diff(first, s), wins), (fast_diff(rest, s), True))
     if expr.is_Pow and s not in expr.exp.free_symbols:  # chain rule: d(b^n) = n b^(n-1) db
         b, n = expr.base, expr.exp
-        return n * b ** (n - 1) * fast_diff(b, s)
+        return _root_slope(b, n, n * b ** (n - 1) * fast_diff(b, s))
     d = sp.diff(expr, s)
     if d.has(sp.Derivative, sp.Subs, sp.re, sp.im, sp.Heaviside, sp.DiracDelta):
         # sympy could not finish (sign, or arguments it cannot prove real), or wrote min/max
         # slopes as Heaviside steps that cannot always be printed: by hand
         return _chain_rule(expr, s)
     return d
+
+
+def _root_slope(base: sp.Expr, n: sp.Expr, slope: sp.Expr) -> sp.Expr:
+    """The slope of base**n, finite where the law is finite.
+
+    For 0 < n < 1 (sqrt(abs(e)), an orifice law) b**n is finite at b = 0 but its slope
+    n b**(n-1) is not: evaluated there it divides by zero (or, for a base that rounding
+    makes slightly negative, turns complex). The Jacobian takes 0 at that one point:
+    an implicit solver uses the Jacobian only in its Newton iteration, which converges
+    with any finite approximation (or retries with a smaller step, where the slope is
+    finite again), while the right-hand side itself stays exact.
+    """
+    if n.is_number and n.is_real and 0 < n < 1 and not base.is_positive:
+        return sp.Piecewise((slope, sp.Ne(base, 0)), (sp.Integer(0), True))
+    return slope
 
 
 def item_targets(item) -> tuple:
