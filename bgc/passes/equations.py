@@ -238,6 +238,12 @@ def derive_equations(causal: CausalGraph) -> tuple[EquationSet | None, list[Diag
             continue
         if kind.is_junction:
             continue
+        if el.name in causal.derivative and kind.state and not kind.field:
+            # the eliminated state is a function of the port variable, q = φ⁻¹(e) or p = φ⁻¹(f):
+            # defined like any other variable, so that signals, controllers, modulated elements
+            # and `record:` may read C1.q or I2.p
+            d = next(a for a in raw if a.origin == el.name and a.expr.has(Ddt))
+            raw.append(Assignment(ctx.own(kind.state), d.expr.args[0], el.name))
         for p in el.ports:
             b = g.bonds[p.bond]
             be, bf = sym(f"{b.name}.e"), sym(f"{b.name}.f")

@@ -103,3 +103,19 @@ def test_simulate_refuses_derivative_causality_it_cannot_eliminate(tmp_path, cap
     assert "mass" in err and "derivative causality" in err
     assert "v_in" in err                          # says why: it would need dv_in/dt
     assert not out.exists()                       # refused before anything ran
+
+
+def test_eliminated_momentum_is_recorded(tmp_path):
+    """J2.p, the momentum of the inertia in derivative causality, is not a state but a
+    function of J1's: J2.p = J_out·ω_out = J_out·n·J1.p/J_in. Recording it used to fail
+    in the generated code (NameError: J2__p). Both sides are computed from the same
+    state in double precision: rtol 1e-12 is rounding only."""
+    from bgc.simulate import simulate
+    (tmp_path / "rigid_tf.yaml").write_text((MODELS / "examples" / "rigid_tf.yaml").read_text(encoding="utf-8"),
+                                            encoding="utf-8")
+    (tmp_path / "s.yaml").write_text("bgc: 1\nscenario: s\nmodel: rigid_tf.yaml\ninputs: {tau_in: 1.0}\n"
+                                     "time: {end: 1.0, dt: 0.01}\nrecord: [J1.p, J2.p]\n", encoding="utf-8")
+    r, _ = simulate(tmp_path / "s.yaml", output=tmp_path / "o.h5")
+    p1, p2 = r.signal("J1.p").values, r.signal("J2.p").values
+    assert p1[-1] > 0
+    np.testing.assert_allclose(p2, J_OUT * N * p1 / J_IN, rtol=1e-12, atol=0)

@@ -80,7 +80,7 @@ def jac(t, x, u, p):
     return _J
 
 
-SIGNALS = ('drive.e', 'b1.e', 'J1.f', 'b2.f', 'b1.f', 'drive.f', 'b3.f', 'J2.e', 'b5.e', 'gear.in.f', 'gear.out.f', 'b4.f', 'b6.f', 'fric.f', 'fric.e', 'b6.e', 'b4.e', 'gear.out.e', 'gear.in.e', 'b3.e', 'b2.e', 'J1.e', 'b5.f', 'J2.f')
+SIGNALS = ('drive.e', 'b1.e', 'J1.f', 'b2.f', 'b1.f', 'drive.f', 'b3.f', 'J2.e', 'b5.e', 'gear.in.f', 'gear.out.f', 'b4.f', 'b6.f', 'fric.f', 'fric.e', 'b6.e', 'b4.e', 'gear.out.e', 'gear.in.e', 'b3.e', 'b2.e', 'J1.e', 'b5.f', 'J2.f', 'J2.p')
 
 
 def signals(t, _X, _U, p):
@@ -99,6 +99,7 @@ def signals(t, _X, _U, p):
     b4__e = J2__e + fric__e
     gear__in__e = b4__e*n
     b2__e = tau_in - gear__in__e
+    J2__p = J_out*gear__out__f
     _out = {}
     _out['drive.e'] = _full * (tau_in)
     _out['b1.e'] = _full * (tau_in)
@@ -124,6 +125,7 @@ def signals(t, _X, _U, p):
     _out['J1.e'] = _full * (b2__e)
     _out['b5.f'] = _full * (gear__out__f)
     _out['J2.f'] = _full * (gear__out__f)
+    _out['J2.p'] = _full * (J2__p)
     return _out
 
 
