@@ -440,6 +440,20 @@ def make_functions(mod, params, inputs, audit: bool, hybrid: Hybrid | None = Non
     return fun, (jac if getattr(mod, "HAS_JACOBIAN", True) else None)
 
 
+def _audit_finite_at_start(mod, prep: Prepared, hybrid) -> bool:
+    """Whether the audit powers are finite at the initial state. A reaction's dissipation
+    A·ξ̇ is infinite while a product's amount is zero (its potential R T log(k q) is −∞):
+    integrable, but not by a quadrature state of the solver; such a run goes without the
+    audit (no energy balance) rather than failing at t = 0."""
+    t0 = float(prep.t_eval[0])
+    u = [s.scalar(t0) for s in prep.inputs] + (list(hybrid.d) if hybrid is not None else
+                                               list(getattr(mod, "DISCRETE_INITIAL", ())))
+    try:
+        return all(math.isfinite(v) for v in mod.audit_powers(t0, prep.x0.tolist(), u, tuple(prep.params)))
+    except (ValueError, ZeroDivisionError, OverflowError):
+        return False
+
+
 def run_prepared(prep: Prepared, progress=None):
     """Integrate a prepared scenario; returns (SimulationResult, Outcome)."""
     from .results import SimulationResult
@@ -449,6 +463,7 @@ def run_prepared(prep: Prepared, progress=None):
         len(mod.ENERGIES) + len(mod.SOURCES) + len(mod.DISSIPATORS) > 0)
     hybrid = Hybrid(mod, prep.params, [s.scalar for s in prep.inputs], float(prep.t_eval[0]), float(prep.t_eval[-1]))
     hybrid = hybrid if hybrid.active else None
+    audit = audit and _audit_finite_at_start(mod, prep, hybrid)
     fun, jac = make_functions(mod, prep.params, prep.inputs, audit, hybrid)
     y0 = np.concatenate([prep.x0, [0.0, 0.0]]) if audit else prep.x0
     bps = sorted({b for s in prep.inputs for b in s.breakpoints})

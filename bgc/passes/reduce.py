@@ -103,6 +103,79 @@ def _root_slope(base: sp.Expr, n: sp.Expr, slope: sp.Expr) -> sp.Expr:
     return slope
 
 
+def _power_of(base: sp.Expr, a: sp.Expr) -> sp.Expr:
+    """exp(a·log(b)) as a power of b, real wherever the log was.
+
+    Equal to b**a for b > 0, where log(b) is defined. For an integer a or a base that
+    cannot be negative, b**a is real everywhere and extends the law continuously to
+    b = 0 (a species that starts at zero: (k q)**a = 0). Otherwise (a fractional or
+    symbolic exponent of a base that may turn negative, where log(b) is undefined and
+    b**a would be complex) the base is clipped at zero.
+    """
+    if a.is_integer or base.is_nonnegative:
+        return base ** a
+    return sp.Max(base, 0) ** a
+
+
+def _exp_of_logs(arg: sp.Expr) -> sp.Expr | None:
+    """exp(Σ a_i log(b_i) + c) as Π b_i**a_i · exp(c), or None if the argument is not of
+    that form (a log inside a nonlinear function, or no log at all)."""
+    arg = sp.expand(arg, deep=False, mul=True, multinomial=False, power_exp=False, power_base=False,
+                    log=False)
+    powers, rest = [], []
+    for term in sp.Add.make_args(arg):
+        if not term.has(sp.log):
+            rest.append(term)
+            continue
+        coeff, logs = term.as_independent(sp.log, as_Add=False)
+        if not isinstance(logs, sp.log):
+            return None
+        powers.append(_power_of(logs.args[0], coeff))
+    if not powers:
+        return None
+    return sp.Mul(*powers) * sp.exp(sp.Add(*rest))
+
+
+def simplify_exp_log(kept: list[Assignment], loop_vars: set, max_ops: int = 400) -> list[Assignment]:
+    """Rewrite exp(…) of logarithms as powers in the sorted assignments.
+
+    A species whose potential is μ = R T log(k q) enters every mass-action rate as
+    exp(μ/(R T)) = k q: evaluated as written, a species that starts at q = 0 stops the
+    run with log(0) although the rate is 0 there. Into each exp argument that depends on
+    a log, the definitions that carry that log are inlined (memoised, only those, and
+    not the variables of nonlinear loops); if the expanded argument is a sum of
+    a·log(b) terms and log-free terms, exp becomes Π b**a · exp(rest) (see _power_of
+    for the signs). Anything else is left as it was. The potentials themselves still
+    exist (signals, the energy audit) but no rate needs them any more.
+    """
+    carries: dict = {}   # target -> its definition with the log-carrying symbols inlined
+    out = []
+    for a in kept:
+        expr = a.expr
+        if expr.has(sp.exp):
+            swap = {}
+            for e in expr.atoms(sp.exp):
+                (arg,) = e.args
+                inline = {x: carries[x] for x in arg.free_symbols if x in carries}
+                full = arg.xreplace(inline) if inline else arg
+                if not full.has(sp.log) or sp.count_ops(full) > max_ops:
+                    continue
+                new = _exp_of_logs(full)
+                if new is not None:
+                    swap[e] = new
+            if swap:
+                expr = expr.xreplace(swap)
+                a = Assignment(a.target, expr, a.origin)
+        out.append(a)
+        if a.target not in loop_vars:
+            inline = {x: carries[x] for x in expr.free_symbols if x in carries}
+            if inline or expr.has(sp.log):
+                carried = expr.xreplace(inline) if inline else expr
+                if sp.count_ops(carried) <= max_ops:  # beyond that no exp argument would take it
+                    carries[a.target] = carried
+    return out
+
+
 def item_targets(item) -> tuple:
     """What an assignment or implicit block defines."""
     return item.variables if isinstance(item, ImplicitBlock) else (item.target,)
@@ -239,6 +312,8 @@ def reduce_equations(eqs: EquationSet, jacobian: bool = True) -> tuple[StateEqua
         return None, diags
     kept, alias = fold_aliases(eqs.assignments)
     rates = [_resolve(r, alias) for r in eqs.rates]
+    loop_vars = {sym(v) for loop in eqs.loops for v in loop.variables}
+    kept = simplify_exp_log(kept, loop_vars)
     if nonlinear:
         kept = _implicit_blocks(kept, alias, nonlinear)
     if eqs.derivative:
