@@ -141,7 +141,10 @@ def load_model(path: str | Path, text: str | None = None) -> tuple[BondGraph | N
     return graph, doc, diags
 
 
-def check_model(path: str | Path, preferred: str = "integral", text: str | None = None) -> CheckReport:
+def check_model(path: str | Path, preferred: str = "integral", text: str | None = None,
+                strict: bool = False, simulation: bool = True) -> CheckReport:
+    """Check one model. With `simulation`, a model in derivative causality is also tested
+    for what `bgc simulate` would refuse (BGC501): a warning, an error when `strict`."""
     report = CheckReport(str(path))
     graph, doc, diags = load_model(path, text)
     report.doc, report.diagnostics = doc, diags
@@ -163,6 +166,8 @@ def check_model(path: str | Path, preferred: str = "integral", text: str | None 
     eqs, d = derive_equations(causal)
     report.equations = eqs
     report.diagnostics += [_in_instance(x, doc) for x in d]
+    if simulation and eqs is not None and preferred == "integral" and eqs.derivative:
+        report.diagnostics += [_in_instance(x, doc) for x in _simulation_problems(eqs, graph, strict)]
     if preferred == "derivative":
         from .analysis.structural import structural_analysis
         report.structural = structural_analysis(graph)
@@ -177,6 +182,20 @@ def check_model(path: str | Path, preferred: str = "integral", text: str | None 
             from .errors import Diagnostic as _D
             report.diagnostics.append(_D("BGC406", Severity.NOTE, f"the model is {verdict}", None))
     return report
+
+
+def _simulation_problems(eqs: EquationSet, graph, strict: bool) -> list[Diagnostic]:
+    from dataclasses import replace
+    from .passes.reduce import derivative_causality_problems
+    out = []
+    for d in derivative_causality_problems(eqs):
+        d = _locate(d, graph)
+        if not strict:
+            d = replace(d, severity=Severity.WARNING,
+                        notes=tuple(d.notes) + ("bgc simulate refuses this model; `bgc check --strict` makes this "
+                                                "an error",))
+        out.append(d)
+    return out
 
 
 def _in_instance(d: Diagnostic, doc) -> Diagnostic:
@@ -225,19 +244,19 @@ def _looks_like_model(f: Path) -> bool:
     return any(line.startswith("bgc:") for line in lines) and not any(line.startswith("scenario:") for line in lines)
 
 
-def check(paths, preferred: str = "integral") -> list[CheckReport]:
+def check(paths, preferred: str = "integral", strict: bool = False) -> list[CheckReport]:
     if isinstance(paths, (str, Path)):
         paths = [paths]
     if preferred not in {"integral", "derivative"}:
         raise UsageError("preferred must be 'integral' or 'derivative'")
-    return [check_model(p, preferred) for p in model_files(paths)]
+    return [check_model(p, preferred, strict=strict) for p in model_files(paths)]
 
 
 def compile_model(path: str | Path, text: str | None = None) -> StateEquations:
     """Model file → StateEquations, or ModelError with every diagnostic."""
     if text is None and not Path(path).exists():
         raise UsageError(f"no such file: {path}")
-    report = check_model(path, text=text)
+    report = check_model(path, text=text, simulation=False)  # reduce_equations below reports BGC501
     if not report.valid or report.equations is None:
         raise ModelError(report.diagnostics, report.doc)
     se, d = reduce_equations(report.equations)

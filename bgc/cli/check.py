@@ -43,9 +43,12 @@ def check(
                                         help="preferred causality of storage elements"),
     fmt: Format = typer.Option(Format.text, "--format", help="text or json"),
     verbose: bool = typer.Option(False, "--verbose", "-v", help="print the causality of every bond"),
+    strict: bool = typer.Option(False, "--strict",
+                                help="exit 1 also when bgc simulate would refuse a model (BGC501: derivative "
+                                     "causality it cannot eliminate), a warning otherwise"),
 ) -> None:
     """Check model files: structure, laws and causality (SCAP). Exit 1 on model errors."""
-    reports = api.check(paths, preferred.value)
+    reports = api.check(paths, preferred.value, strict=strict)
     for r in reports:  # report in file order, whatever the pass that found a problem
         r.diagnostics = _in_file_order(r.diagnostics)
     if fmt is Format.json:

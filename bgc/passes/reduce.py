@@ -303,13 +303,14 @@ def eliminate_derivative_causality(eqs: EquationSet, kept: list[Assignment], rat
     return front + rest
 
 
-def reduce_equations(eqs: EquationSet, jacobian: bool = True) -> tuple[StateEquations | None, list[Diagnostic]]:
-    diags: list[Diagnostic] = []
+def _explicit_assignments(eqs: EquationSet, diags: list):
+    """Aliases folded, exp∘log simplified, nonlinear loops as implicit blocks, derivative
+    causality eliminated: (kept, alias, rates, nonlinear loops), or None (BGC501 in diags)."""
     nonlinear = [loop for loop in eqs.loops if not loop.linear]
     if nonlinear and eqs.derivative:
         diags.append(error("BGC501", "a model with both derivative causality and a nonlinear algebraic loop "
                            "is not simulated yet", None, subject=eqs.derivative[0]))
-        return None, diags
+        return None
     kept, alias = fold_aliases(eqs.assignments)
     rates = [_resolve(r, alias) for r in eqs.rates]
     loop_vars = {sym(v) for loop in eqs.loops for v in loop.variables}
@@ -319,7 +320,26 @@ def reduce_equations(eqs: EquationSet, jacobian: bool = True) -> tuple[StateEqua
     if eqs.derivative:
         kept = eliminate_derivative_causality(eqs, kept, rates, diags, alias)
         if kept is None:
-            return None, diags
+            return None
+    return kept, alias, rates, nonlinear
+
+
+def derivative_causality_problems(eqs: EquationSet) -> list[Diagnostic]:
+    """Why `bgc simulate` would refuse the model (BGC501), for `bgc check`: only a model
+    with derivative causality can be refused, and only then is the elimination tried
+    (the rest of the reduction, f and the Jacobian, is not built)."""
+    diags: list[Diagnostic] = []
+    if eqs.derivative:
+        _explicit_assignments(eqs, diags)
+    return diags
+
+
+def reduce_equations(eqs: EquationSet, jacobian: bool = True) -> tuple[StateEquations | None, list[Diagnostic]]:
+    diags: list[Diagnostic] = []
+    got = _explicit_assignments(eqs, diags)
+    if got is None:
+        return None, diags
+    kept, alias, rates, nonlinear = got
     # substitute only what the state rates and stored energies use: a signal read only by
     # a controller or an output stays a sorted assignment (fully substituting a chain of
     # clamps grows exponentially with its depth)

@@ -224,3 +224,48 @@ def test_error_in_a_submodel_shows_its_own_line_and_the_instance(capsys, tmp_pat
     assert lines[head].startswith(f"{lib}:") and "J_ww" in lines[head]
     assert "inertia: J_ww" in lines[head + 1]                      # the code frame is the submodel's line
     assert any("instantiated as 'front' at" in ln and "car.yaml:" in ln for ln in lines[head:head + 5])
+
+
+# an inertia whose speed an input imposes: derivative causality that bgc simulate cannot
+# eliminate (its momentum would need dv_in/dt), which check alone used to accept silently
+DRIVEN_MASS = """\
+bgc: 1
+model: driven_mass
+parameters: {m: 2.0, b: 0.5}
+inputs:
+  v_in: {unit: m/s}
+elements:
+  drive: {type: Sf, flow: v_in}
+  j: {type: "1"}
+  mass: {type: I, mass: m}
+  fric: {type: R, resistance: b}
+bonds: [drive -> j, j -> mass, j -> fric]
+"""
+
+
+def test_check_warns_about_a_model_simulate_refuses(tmp_path, capsys):
+    p = write(tmp_path, "driven_mass.yaml", DRIVEN_MASS)
+    rc, out, err = run(capsys, p)
+    assert rc == 0 and "Traceback" not in out + err
+    heads = [HEADLINE.match(line) for line in out.splitlines()]
+    bgc501 = [h for h in heads if h and h["code"] == "BGC501"]
+    assert len(bgc501) == 1 and bgc501[0]["sev"] == "warning"
+    assert bgc501[0]["line"] == "9"  # the element `mass`
+    assert "v_in" in out and "--strict" in out
+    assert "ok: model 'driven_mass'" in out
+
+
+def test_check_strict_makes_it_an_error(tmp_path, capsys):
+    p = write(tmp_path, "driven_mass.yaml", DRIVEN_MASS)
+    rc, out, err = run(capsys, "--strict", p)
+    assert rc == 1 and "Traceback" not in out + err
+    assert re.search(r"driven_mass\.yaml:9:\d+: error\[BGC501\]: .*mass.*derivative causality", out)
+    rc, out, _ = run(capsys, "--strict", "--format", "json", p)
+    doc = json.loads(out)
+    assert rc == 1 and not doc["valid"]
+    assert [d["code"] for d in doc["errors"]] == ["BGC501"]
+
+
+def test_check_strict_accepts_derivative_causality_that_simulate_eliminates(capsys):
+    rc, out, _ = run(capsys, "--strict", ROOT / "models" / "examples" / "rigid_tf.yaml")
+    assert rc == 0 and "BGC501" not in out and "derivative causality: J2" in out
