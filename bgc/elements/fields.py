@@ -12,6 +12,7 @@ from __future__ import annotations
 import sympy as sp
 
 from .registry import ElementKind, LawDecl, Storage
+from .storage import stored_energy
 
 FieldStorage = Storage  # per-port preference, as for one-port storage
 
@@ -116,11 +117,7 @@ def _field_energy(letter: str, key: str):
         s = sp.Dummy("s", real=True, positive=True)
         integrand = sp.Add(*[_law_for(ctx, key, p).xreplace(sub).xreplace({x: s * x for x in xs}) * x
                              for p, x in zip(ports, xs)])
-        try:
-            result = sp.integrate(integrand, (s, 0, 1))
-        except Exception:  # sympy may fail on exotic laws: the audit then reports it
-            return None
-        return None if result.has(sp.Integral) else result
+        return stored_energy(integrand, (s, 0, 1))
     return energy
 
 

@@ -48,6 +48,32 @@ def _rate_loss(law_fn, rate):
     return loss
 
 
+# what sympy raises when it cannot integrate a law a user may write (a law it has no rule
+# for, or one whose pieces it cannot compare); anything else is a bug and surfaces as one
+INTEGRATION_FAILURES = (NotImplementedError, ValueError, sp.PolynomialError, sp.polys.polyerrors.CoercionFailed)
+
+# functions a stored energy may contain: what generated code prints (the expression
+# whitelist and the piecewise forms); sympy's antiderivatives may bring others (erfi, Si)
+_PRINTABLE = (sp.sin, sp.cos, sp.tan, sp.asin, sp.acos, sp.atan, sp.atan2, sp.sinh, sp.cosh, sp.tanh,
+              sp.asinh, sp.acosh, sp.atanh, sp.exp, sp.log, sp.Abs, sp.sign, sp.Max, sp.Min, sp.Piecewise)
+
+
+def stored_energy(integrand: sp.Expr, limits: tuple) -> sp.Expr | None:
+    """∫ integrand over limits in closed form, or None when there is none that generated
+    code can evaluate: sympy has no rule (unevaluated integral), the antiderivative is a
+    special function outside the printable set, or it is not real (a law with a pole
+    in the range: 1/(1 − q²) gives a constant iπ/2). The caller warns, naming the element."""
+    try:
+        result = sp.integrate(integrand, limits)
+    except INTEGRATION_FAILURES:
+        return None
+    if result.has(sp.Integral, sp.I, sp.zoo, sp.oo, sp.nan):
+        return None
+    if any(not isinstance(f, _PRINTABLE) for f in result.atoms(sp.Function)):
+        return None
+    return result
+
+
 def _energy(law_fn, var):
     rate = "f" if var == "q" else "e"
 
@@ -61,11 +87,7 @@ def _energy(law_fn, var):
         # stored energy: the law at zero rate (for e = k q + c f, ½ k q²); the rate part is
         # dissipation (see _rate_loss)
         phi = law_fn(ctx).xreplace({ctx.own(rate): 0}).xreplace({x: s})
-        try:
-            result = sp.integrate(phi, (s, 0, x))
-        except Exception:  # sympy may fail on exotic laws: no stored energy then
-            return None
-        return None if result.has(sp.Integral) else result
+        return stored_energy(phi, (s, 0, x))
     return energy
 
 

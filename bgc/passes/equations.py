@@ -276,9 +276,10 @@ def derive_equations(causal: CausalGraph) -> tuple[EquationSet | None, list[Diag
                 en = en.xreplace({ctx.own(kind.state): arg})
             if en is not None:
                 energies.append((el.name, en))
-        if kind.role == "storage" and kind.field and en is None:
+        if kind.role == "storage" and kind.energy is not None and en is None:
             diags.append(warning("BGC404", f"{kind.name} '{el.name}': no closed-form stored energy; the energy "
-                                 "audit leaves this field out", el.span, subject=el.name))
+                                 f"audit leaves this {'field' if kind.field else 'element'} out", el.span,
+                                 subject=el.name))
         if kind.role == "source":
             supplied.append((el.name, ctx.e("port") * ctx.f("port")))
         if kind.power_loss is not None:
