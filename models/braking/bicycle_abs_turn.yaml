@@ -13,9 +13,10 @@
 #
 # Results (tests/validation/test_bicycle_braking.py; the intended path is the circle
 # fitted to the trajectory between 15 s and 17 s): the ABS vehicle keeps turning (0.329 rad
-# more yaw) and ends 1.271 m outside the arc, its largest deviation. That is within 2.5 m
-# of the arc, but 2 cm outside a 2.5 m wide lane centred on it (±1.25 m); the locked-wheel
-# run (bicycle_locked_turn.yaml) leaves the arc by 5.77 m.
+# more yaw) but strays 1.271 m outwards from the arc (its largest deviation, at the
+# stopping point): it does not stay in a 2.5 m wide lane centred on the arc, which it
+# leaves by 2 cm (±1.25 m), whereas the chapter's Fig. 6.68a shows the ABS vehicle in its
+# lane. The locked-wheel run (bicycle_locked_turn.yaml) strays 5.77 m, 4.5 times as far.
 #
 # Output every 1 ms, so that every ECU sample instant is a grid point (a grid value at a
 # sample instant is the one after the sample). Solver LSODA: the generated Jacobian of

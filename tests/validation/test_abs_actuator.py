@@ -251,6 +251,7 @@ def test_abs_stops_shorter_than_a_locked_wheel(abs_stop, locked_stop):
 
     x_abs, t_abs = abs_stop.signal("x_stop").values[-1], abs_stop.signal("t_stop").values[-1]
     x_lock, t_lock = locked_stop.signal("x_stop").values[-1], locked_stop.signal("t_stop").values[-1]
+    # regression values: measured in bgc's own run and pinned so that a change shows; they validate nothing (the independent checks are the other assertions)
     assert x_abs == pytest.approx(34.99, abs=0.05) and t_abs == pytest.approx(2.569, abs=0.005)
     assert x_lock == pytest.approx(49.09, abs=0.05) and t_lock == pytest.approx(3.592, abs=0.005)
     x_peak, x_slide = ideal(1.1700199), ideal(float(b.mu(1.0)))
@@ -307,6 +308,7 @@ def test_energy_balance_closes(abs_stop, locked_stop, which):
         assert work(P["r_lm"])[-1] > 5e-3 * supplied[-1]
     w_brake = trapezoid(P["brake"][:i], t[:i])
     w_tyre = -trapezoid(P["tyre_body"][:i] + P["tyre_wheel"][:i], t[:i])
+    # regression values: measured in bgc's own run and pinned so that a change shows; they validate nothing (the independent checks are the other assertions)
     if which == "abs":
         assert supplied[i] == pytest.approx(785, rel=0.01)
         assert w_brake == pytest.approx(113.2e3, rel=0.01) and w_tyre == pytest.approx(21.76e3, rel=0.01)

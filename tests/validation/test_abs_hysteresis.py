@@ -159,6 +159,7 @@ def test_abs_stops_shorter_than_a_locked_wheel(abs_stop, locked_stop):
     t_abs, t_lock = abs_stop.signal("t_stop").values[-1], locked_stop.signal("t_stop").values[-1]
     x_peak, x_slide = car.ideal_distance(1.1700199), car.ideal_distance(float(car.mu(1.0)))
     assert x_peak == pytest.approx(33.28, abs=0.01) and x_slide == pytest.approx(50.97, abs=0.01)
+    # regression values: measured in bgc's own run and pinned so that a change shows; they validate nothing (the independent checks are the other assertions)
     assert x_abs == pytest.approx(33.75, abs=0.05) and x_lock == pytest.approx(48.94, abs=0.05)
     assert t_abs == pytest.approx(2.438, abs=0.005) and t_lock == pytest.approx(3.588, abs=0.005)
     assert x_peak <= x_abs < 1.02 * x_peak
@@ -214,6 +215,7 @@ def test_energy_balance_closes(abs_stop, locked_stop, which):
     balance = kinetic + work - e0
     assert np.abs(balance[:i]).max() < 1e-5 * e0
     w_brake, w_slip = (np.sum(p[:i - 1]) for p in parts[:2])
+    # regression values: measured in bgc's own run and pinned so that a change shows; they validate nothing (the independent checks are the other assertions)
     if which == "abs":
         assert w_brake == pytest.approx(107e3, rel=0.01) and w_slip == pytest.approx(28.1e3, rel=0.01)
     else:

@@ -249,6 +249,7 @@ def test_vehicle_speed_falls_almost_linearly(smc_stop):
     x_cf = x_on + car.m / (2 * car.c_aero) * math.log((mu_n + car.c_aero * v_on ** 2)
                                                      / (mu_n + car.c_aero * car.v_stop ** 2))
     t_stop, x_stop = r.signal("t_stop").values[-1], r.signal("x_stop").values[-1]
+    # regression values: measured in bgc's own run and pinned so that a change shows; they validate nothing (the independent checks are the other assertions)
     assert t_stop == pytest.approx(1.7362, abs=5e-4) and x_stop == pytest.approx(17.449, abs=5e-3)
     assert t_stop == pytest.approx(t_cf, abs=1e-3) and x_stop == pytest.approx(x_cf, abs=1e-3)
 
@@ -297,6 +298,7 @@ def test_no_wheel_speed_pulsation_unlike_the_hysteresis_abs(smc_stop, bang_stop)
     # the bang-bang run is the hysteresis ABS on the same stop: slip in its band, stop comparable
     t_b, x_b = bang_stop.signal("t_stop").values[-1], bang_stop.signal("x_stop").values[-1]
     t_s, x_s = smc_stop.signal("t_stop").values[-1], smc_stop.signal("x_stop").values[-1]
+    # regression values: measured in bgc's own run and pinned so that a change shows; they validate nothing (the independent checks are the other assertions)
     assert t_b == pytest.approx(1.7624, abs=5e-4) and x_b == pytest.approx(17.580, abs=5e-3)
     assert x_s < x_b < 1.01 * x_s          # holding 0.15 (μ 1.167) beats cycling in [0.2, 0.25]
 

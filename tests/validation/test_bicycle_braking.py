@@ -271,9 +271,10 @@ def test_linearised_lateral_dynamics_is_the_textbook_bicycle_model(abs_run):
 def test_abs_keeps_the_turn_the_locked_wheel_runs_off(abs_run, locked_run):
     """§5.4, Fig. 6.68a. Intended path: the circle of the steady turn (centre and radius from
     15-17 s, R = 30.70 m). Measured largest deviation after 17 s: ABS 1.271 m (outwards, at
-    the stopping point), locked front wheel 5.773 m. The asserted limit is 2.5 m (the lane
-    width of Fig. 6.68a as a band on either side of the arc); for a 2.5 m lane centred on the
-    arc (±1.25 m) the ABS vehicle ends 2 cm outside it (see the model header).
+    the stopping point), locked front wheel 5.773 m. The ABS vehicle does not stay in a 2.5 m
+    lane centred on the arc (±1.25 m): it leaves it by 2 cm (the chapter's Fig. 6.68a shows it
+    in its lane; see the scenario header). What is asserted independently of bgc's own figures
+    is the comparison: the locked wheel strays more than four times as far.
 
     With the locked wheel the front tyre keeps only ≈ μ_y(1) F_z tan α of side force: the
     yaw rate falls from 0.45 to below 0.04 rad/s within 0.4 s and the vehicle slides on,
@@ -289,8 +290,11 @@ def test_abs_keeps_the_turn_the_locked_wheel_runs_off(abs_run, locked_run):
         # both runs are the same up to the braking instant (to the solvers' tolerance: the two
         # scenarios use different integrators, see their headers)
         assert circle_fit(r)[2] == pytest.approx(R, abs=1e-3)
-    assert out["abs"] < 2.5 < out["locked"]
+    assert out["locked"] > 4 * out["abs"]
+    # regression values: measured in bgc's own run and pinned so that a change shows; they
+    # validate nothing. 1.271 m is outside the ±1.25 m of a 2.5 m lane centred on the arc.
     assert out["abs"] == pytest.approx(1.271, abs=0.005) and out["locked"] == pytest.approx(5.773, abs=0.005)
+    assert out["abs"] > 1.25
     # steering is lost with the locked wheel, kept with ABS
     dpsi = {n: sig(r, "psi")[-1] - sig(r, "psi")[int(np.searchsorted(r.time, T_BRAKE))]
             for n, r in (("abs", abs_run), ("locked", locked_run))}
@@ -303,6 +307,7 @@ def test_abs_keeps_the_turn_the_locked_wheel_runs_off(abs_run, locked_run):
         i0, i1 = int(np.searchsorted(r.time, T_BRAKE)), stop_index(r)
         path = np.sum(np.hypot(np.diff(sig(r, "X")[i0:i1 + 1]), np.diff(sig(r, "Y")[i0:i1 + 1])))
         stops[n] = (sig(r, "t_stop")[-1] - T_BRAKE, path)
+    # regression values: measured in bgc's own run and pinned so that a change shows; they validate nothing (the independent checks are the other assertions)
     assert stops["abs"][0] == pytest.approx(2.152, abs=0.005) and stops["abs"][1] == pytest.approx(14.92, abs=0.05)
     assert stops["locked"][0] == pytest.approx(3.131, abs=0.005)
     assert stops["locked"][1] == pytest.approx(21.82, abs=0.05)

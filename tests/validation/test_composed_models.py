@@ -177,6 +177,7 @@ def test_four_wheel_stop_and_its_energy(run_scenario):
     t_stop, x_stop = r.signal("t_stop").values[-1], r.signal("x_stop").values[-1]
     # the quarter car stops in 2.438 s and 33.75 m (test_abs_hysteresis.py); 1e-3: the ABS
     # switching instants may differ by a sample between the two models
+    # regression values: measured in bgc's own run and pinned so that a change shows; they validate nothing (the independent checks are the other assertions)
     assert t_stop == pytest.approx(2.4382, rel=1e-3) and x_stop == pytest.approx(33.753, rel=1e-3)
     # kinetic energy at the start = dissipated in tyres, brakes and drag (+ the audit residual)
     m, J, v0 = 4 * (40 + 300), 1.2, 100 / 3.6

@@ -203,9 +203,9 @@ def test_brake_force_split_of_fig_6_72(regen):
 def test_soc_weight_factor_reduces_regeneration(regen, weighted):
     """With the default knee (0.8) W = 1 throughout (SOC ≤ 0.7526). With the knee at 0.5,
     W = (1 − SOC)/0.5 falls from 0.8 to 0.56 as the battery charges, the generator torque in the
-    blended phase is T_reg·W, and the battery takes 29.6 kJ instead of 39.2 kJ (measured). The
-    friction brake makes up the difference, so the stop is the same to a few ms (measured
-    7.3668 s against 7.3682 s; tolerance 10 ms, one ECU period)."""
+    blended phase is T_reg·W, and the battery takes less (the figures bgc measured are pinned in
+    test_regression_energy_figures). The friction brake makes up the difference, so the stop is the
+    same to a few ms (measured 7.3668 s against 7.3682 s; tolerance 10 ms, one ECU period)."""
     car = Car(regen)
     assert np.all(sig(regen, "W") == 1.0)
     wc = Car(weighted)
@@ -216,7 +216,7 @@ def test_soc_weight_factor_reduces_regeneration(regen, weighted):
     k = at_samples(weighted) & (sig(weighted, "F_reg") < sig(weighted, "F_bf")) & (sig(weighted, "mu_sb") > 0)
     np.testing.assert_allclose(sig(weighted, "T_cmd")[k], car.T_reg * w[k], rtol=1e-12)
     gain = {n: sig(x, "energy.battery")[-1] - sig(x, "energy.battery")[0] for n, x in (("full", regen), ("w", weighted))}
-    assert gain["full"] == pytest.approx(39.22e3, rel=1e-3) and gain["w"] == pytest.approx(29.60e3, rel=1e-3)
+    assert 0 < gain["w"] < gain["full"]
     assert sig(weighted, "t_stop")[-1] == pytest.approx(sig(regen, "t_stop")[-1], abs=T_ECU)
 
 
@@ -229,8 +229,7 @@ def test_energy_recovered_and_dissipated_add_up_to_the_kinetic_energy_lost(regen
        to the audit residual: < 1e-6·E0 (measured 5e-5 J, 5e-10·E0).
     2. The parts, integrated here from the recorded powers (trapezoid, the held jumps at the
        samples extrapolated), add up to the audit's D to 1e-5 (measured 2e-7).
-    Measured: 110.42 kJ lost, 39.22 kJ recovered (35.5 %); brake 55.32 kJ, winding 10.17 kJ,
-    drag 2.94 kJ, ESR 1.42 kJ, tyre slip 1.37 kJ.
+    (The split bgc measured is pinned in test_regression_energy_figures.)
     3. The stop event removes the last ½ m v_stop² + ½ J ω² (≤ 1.77 J) and the car stays at rest.
     """
     car, r = Car(regen), regen
@@ -249,9 +248,7 @@ def test_energy_recovered_and_dissipated_add_up_to_the_kinetic_energy_lost(regen
     assert min(parts.values()) > 0
     assert sum(parts.values()) == pytest.approx(d[i - 1], rel=1e-5)
     recovered = e_bat[-1] - e_bat[0]
-    assert recovered == pytest.approx(39.22e3, rel=1e-3) and recovered / e0 == pytest.approx(0.355, abs=1e-3)
-    for n, want in (("brake", 55.32e3), ("winding", 10.17e3), ("drag", 2.94e3), ("esr", 1.42e3), ("tyre", 1.37e3)):
-        assert parts[n] == pytest.approx(want, rel=5e-3), n
+    assert 0 < recovered < e0
     removed = -sig(r, "audit.residual")[-1]
     assert 0.5 * car.m * car.v_stop ** 2 - 1e-6 * e0 <= removed <= 0.5 * (car.m + car.J_w / car.r_w ** 2) * car.v_stop ** 2 + 1e-6 * e0
     assert np.all(v[i:] == 0) and np.all(w[i:] == 0)
@@ -270,7 +267,6 @@ def test_stop_time_against_the_constant_demand_closed_form(regen):
     t_cf = m_eq / math.sqrt(F_BF * c) * (math.atan(V0 * k) - math.atan(car.v_stop * k)) + 0.1
     assert t_cf == pytest.approx(7.308, abs=1e-3)
     assert sig(r, "t_stop")[-1] == pytest.approx(t_cf, rel=0.015)
-    assert sig(r, "t_stop")[-1] == pytest.approx(7.368, abs=2e-3) and sig(r, "x_stop")[-1] == pytest.approx(92.58, abs=0.02)
 
 
 def test_whole_model_reimplemented_with_scipy(regen):
@@ -322,3 +318,34 @@ def test_whole_model_reimplemented_with_scipy(regen):
     for j, name in enumerate(("body.p", "wheel.p", "battery.q")):
         theirs = sig(r, name)[idx]
         np.testing.assert_allclose(theirs, mine[:, j], rtol=0, atol=1e-6 * np.abs(mine[:, j]).max(), err_msg=name)
+
+
+# ---------------------------------------------------------------- regression values
+# The figures below come from bgc's own runs of these scenarios, not from anything
+# independent of bgc: they pin today's results so that a change shows, and they validate
+# nothing. The independent checks of the same runs are the tests above.
+
+def test_regression_energy_figures(regen, weighted):
+    """Measured: 110.42 kJ lost, 39.22 kJ recovered (35.5 %); brake 55.32 kJ, winding 10.17 kJ,
+    drag 2.94 kJ, ESR 1.42 kJ, tyre slip 1.37 kJ; with the SOC knee at 0.5 the battery takes
+    29.60 kJ. Tolerances 0.1 % (totals) and 0.5 % (parts): several solver tolerances, well below
+    a change of the control law."""
+    r = regen
+    i = stop_index(r)
+    e_bat = sig(r, "energy.battery")
+    car = Car(r)
+    e0 = 0.5 * car.m * sig(r, "body.f")[0] ** 2 + 0.5 * car.J_w * sig(r, "wheel.f")[0] ** 2
+    recovered = e_bat[-1] - e_bat[0]
+    assert recovered == pytest.approx(39.22e3, rel=1e-3) and recovered / e0 == pytest.approx(0.355, abs=1e-3)
+    parts = {n: held_quadrature(r, sig(r, f"power.{n}"), i) for n in ("tyre", "brake", "winding", "esr", "drag")}
+    for n, want in (("brake", 55.32e3), ("winding", 10.17e3), ("drag", 2.94e3), ("esr", 1.42e3), ("tyre", 1.37e3)):
+        assert parts[n] == pytest.approx(want, rel=5e-3), n
+    gain_w = sig(weighted, "energy.battery")[-1] - sig(weighted, "energy.battery")[0]
+    assert gain_w == pytest.approx(29.60e3, rel=1e-3)
+
+
+def test_regression_stop(regen):
+    """Measured stop: 7.368 s after 92.58 m (the closed form of the constant demand, 7.308 s, is
+    the independent check in test_stop_time_against_the_constant_demand_closed_form)."""
+    assert sig(regen, "t_stop")[-1] == pytest.approx(7.368, abs=2e-3)
+    assert sig(regen, "x_stop")[-1] == pytest.approx(92.58, abs=0.02)

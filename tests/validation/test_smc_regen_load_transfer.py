@@ -137,6 +137,7 @@ def test_load_transfer_stops_earlier(runs):
     x_stop = {k: sig(r, "x_stop")[-1] for k, r in runs.items()}
     assert t_stop["transfer"] < t_stop["no_transfer"]
     earlier = t_stop["no_transfer"] - t_stop["transfer"]
+    # regression values: measured in bgc's own run and pinned so that a change shows; they validate nothing (the independent checks are the other assertions)
     assert t_stop["transfer"] == pytest.approx(3.4707, abs=1e-3) and t_stop["no_transfer"] == pytest.approx(4.3982, abs=1e-3)
     assert x_stop["transfer"] == pytest.approx(43.39, abs=0.02) and x_stop["no_transfer"] == pytest.approx(54.92, abs=0.02)
     assert earlier == pytest.approx(0.9275, abs=2e-3)
