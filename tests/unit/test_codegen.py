@@ -92,9 +92,19 @@ def _subs(se, mod, t, x, u, p) -> dict:
     return vals
 
 
-def _symbolic(expr, vals) -> float:
-    """expr evaluated in 30-digit arithmetic: a reference free of the generated code's rounding."""
-    return float(sp.N(expr.xreplace(vals), 30))
+def _symbolic(expr, vals, tables=()) -> float:
+    """expr evaluated in 30-digit arithmetic: a reference free of the generated code's rounding.
+    1-D lookup tables (Interp1) are interpolated here with numpy (linear, clamped: np.interp)."""
+    expr = expr.xreplace(vals)
+    if tables:
+        from bgc.elements.signals import Interp1
+        while True:
+            ready = [a for a in expr.atoms(Interp1) if a.args[0].is_number]
+            if not ready:
+                break
+            expr = expr.xreplace({a: sp.Float(float(np.interp(float(a.args[0]), *tables[int(a.args[1])][1:3])), 30)
+                                  for a in ready})
+    return float(sp.N(expr, 30))
 
 
 # ------------------------------------------------------------ standalone module
@@ -170,6 +180,26 @@ def test_generated_module_runs_without_bgc(tmp_path, modules):
 
 
 # ------------------------------------------------------------ numerical content
+def _solve_blocks(se, mod, vals) -> dict:
+    """Values of the implicit blocks' variables at `vals`, solved here in 30-digit arithmetic
+    (sympy's nsolve on the block residuals, from the generated code's last solution as the
+    starting guess), with the explicit assignments they read evaluated on the way."""
+    from bgc.ir import ImplicitBlock
+    from bgc.passes.reduce import needed_items
+    blocks = [b for b in se.compact if isinstance(b, ImplicitBlock)]
+    roots = set().union(*[b.free_symbols for b in blocks]) | {v for b in blocks for v in b.variables}
+    vals = dict(vals)
+    for item in needed_items(se.compact, roots):
+        if isinstance(item, ImplicitBlock):
+            guess = [float(g) for g in getattr(mod, f"_block{item.index}_guess")]
+            res = [r.xreplace(vals) for r in item.residuals]
+            sol = sp.nsolve(res, item.variables, guess, prec=30)
+            vals.update({v: sp.Float(sol[i], 30) for i, v in enumerate(item.variables)})
+        elif item.target not in vals:
+            vals[item.target] = sp.Float(_symbolic(item.expr, vals), 30)
+    return vals
+
+
 @pytest.mark.parametrize("path", MODEL_FILES, ids=IDS)
 def test_rhs_equals_reduced_symbolic_f(path, modules):
     """rhs(t, x, u, p) equals the reduced state equations se.f at random points.
@@ -179,25 +209,36 @@ def test_rhs_equals_reduced_symbolic_f(path, modules):
     rounding only: a few ulps of the largest intermediate term. A tolerance of
     1e-9 relative to the size of the terms is far above that and far below any
     real error (a wrong sign or coefficient is an O(1) relative change).
+
+    Hybrid models: their discrete variables are inputs of f (u holds them after the
+    exogenous inputs), drawn at random like the inputs. Models with nonlinear algebraic
+    loops: f reads the loop variables, which are solved here (_solve_blocks) for the
+    reference; the generated Newton iteration stops at 1e-12 relative, hence for them the
+    tolerance 1e-8 relative to the terms.
     """
+    from bgc.ir import ImplicitBlock
     se, _, mod = modules(path)
-    known = set(se.equations.states) | set(se.equations.inputs) | set(se.equations.parameters) | {TIME}
-    extra = set().union(*[f.free_symbols for f in se.f]) - known if se.f else set()
-    if extra:
-        loops = {str(v) for blk in se.compact if hasattr(blk, "residuals") for v in blk.variables}
-        why = "nonlinear algebraic loop" if extra & {s for s in extra if str(s) in loops} else \
-            "discrete variables or implicit terms"
-        pytest.skip(f"se.f depends on {sorted(map(str, extra))} ({why})")
+    eqs = se.equations
+    known = set(eqs.states) | set(eqs.inputs) | set(eqs.discrete) | set(eqs.parameters) | {TIME}
+    blocks = [b for b in se.compact if isinstance(b, ImplicitBlock)]
+    loop_vars = {v for b in blocks for v in b.variables}
+    extra = set().union(*[f.free_symbols for f in se.f]) - known - loop_vars if se.f else set()
+    assert not extra, f"se.f depends on {sorted(map(str, extra))}"
+    tol = 1e-8 if blocks else 1e-9
     rng = np.random.default_rng(20240601)
     for _ in range(5):
         t, x, u, p = _point(se, mod, rng)
-        vals = _subs(se, mod, t, x, u, p)
-        expected = np.array([_symbolic(f, vals) for f in se.f])
         got = mod.rhs(t, x.tolist(), u.tolist(), p.tolist())
+        vals = _subs(se, mod, t, x, u, p)
+        if blocks:
+            vals = _solve_blocks(se, mod, vals)
+        tables = [tb for tb in eqs.tables if tb[0] == "1d"]
+        assert len(tables) == len(eqs.tables), "2-D tables: add them to _symbolic"
+        expected = np.array([_symbolic(f, vals, eqs.tables) for f in se.f])
         assert isinstance(got, np.ndarray) and got.shape == (len(mod.STATES),)
-        scale = np.array([max(1.0, *(abs(_symbolic(a, vals)) for a in sp.Add.make_args(sp.expand(f))))
+        scale = np.array([max(1.0, *(abs(_symbolic(a, vals, eqs.tables)) for a in sp.Add.make_args(sp.expand(f))))
                           for f in se.f])
-        assert np.all(np.abs(got - expected) <= 1e-9 * scale), (path.name, got, expected)
+        assert np.all(np.abs(got - expected) <= tol * scale), (path.name, got, expected)
 
 
 @pytest.mark.parametrize("path", MODEL_FILES, ids=IDS)
