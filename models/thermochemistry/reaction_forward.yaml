@@ -1,7 +1,9 @@
 # yaml-language-server: $schema=../../schemas/bgc-scenario.schema.json
 # From reactants: 2 mol A (NO) and 1.5 mol B (O2) with a trace of C (NO2).
-# C cannot start at exactly zero: μ_C = R T ln(n_C/n_Σ) and the Jacobian
-# (∂μ_C/∂n_C = R T/n_C) are then infinite. The element inventories
+# C could start at exactly zero (the rates are polynomials in the mole numbers once
+# bgc has simplified exp(μ/(R T)), docs/language.md), but μ_C = R T ln(n_C/n_Σ) and
+# the reaction's dissipation A·ξ̇ are then infinite at t = 0 and the run would go
+# without the energy audit; the trace keeps the audit. The element inventories
 # n_A + n_C = 2.01 mol and 2 n_B − n_A = 1 mol are those of
 # reaction_reverse.yaml, so both runs end at the same equilibrium
 # (n ≈ 0.7954, 0.8977, 1.2146 mol).
