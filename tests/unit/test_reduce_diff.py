@@ -115,3 +115,26 @@ bonds: [src -> j, j -> m, j -> k, j -> r]
             xv = min(max(xv, 0.1 * k), k) + xv / 2
         (got,) = mod.update_0(0.0, x, np.zeros(len(mod.INPUTS) + len(mod.DISCRETE)), p)
         assert got == pytest.approx(xv, rel=1e-14)
+
+
+def test_exp_of_logs_becomes_powers_with_safe_signs():
+    from bgc.ir import Assignment
+    from bgc.naming import sym
+    from bgc.passes.reduce import simplify_exp_log
+    q, r, k, RT, mu, e1, e2, rate = (sym(n) for n in ("A.q", "B.q", "k", "RT", "mu", "A.e", "B.e", "x.f"))
+    kept = [Assignment(e1, RT * sp.log(k * q), "A"), Assignment(e2, RT * sp.log(r), "B"),
+            Assignment(rate, sp.exp((e1 + 2 * e2 - mu) / RT) - sp.exp(e1 / (2 * RT)) + sp.exp(sp.sin(q)), "x")]
+    out = simplify_exp_log(kept, set())
+    assert [a.expr for a in out[:2]] == [a.expr for a in kept[:2]]   # the potentials stay
+    f = out[2].expr
+    assert not f.has(sp.log)
+    # integer exponents as they are; a half power of a base that may be negative is clipped
+    assert sp.simplify(f - (k * q * r ** 2 * sp.exp(-mu / RT) - sp.sqrt(sp.Max(k * q, 0)) + sp.exp(sp.sin(q)))) == 0
+    # a species at zero: finite (it was log(0) before)
+    assert f.xreplace({q: 0, r: 0, k: 2, RT: 1, mu: 0}) == 1
+    # a log inside a nonlinear function is left alone, and so are loop variables
+    other = [Assignment(e1, sp.log(q), "A"), Assignment(rate, sp.exp(e1 ** 2), "x")]
+    assert simplify_exp_log(other, set())[1].expr == sp.exp(e1 ** 2)
+    looped = [Assignment(e1, sp.log(q), "A"), Assignment(rate, sp.exp(e1), "x")]
+    assert simplify_exp_log(looped, {e1})[1].expr == sp.exp(e1)
+    assert simplify_exp_log(looped, set())[1].expr == q
