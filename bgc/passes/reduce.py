@@ -85,7 +85,7 @@ def fast_diff(expr: sp.Expr, s: sp.Symbol) -> sp.Expr:
         # sympy could not finish (sign, or arguments it cannot prove real), or wrote min/max
         # slopes as Heaviside steps that cannot always be printed: by hand
         return _chain_rule(expr, s)
-    return d
+    return _finite_roots(d)
 
 
 def _root_slope(base: sp.Expr, n: sp.Expr, slope: sp.Expr) -> sp.Expr:
@@ -174,6 +174,17 @@ def simplify_exp_log(kept: list[Assignment], loop_vars: set, max_ops: int = 400)
                 if sp.count_ops(carried) <= max_ops:  # beyond that no exp argument would take it
                     carries[a.target] = carried
     return out
+
+
+def _finite_roots(d: sp.Expr) -> sp.Expr:
+    """sympy's derivative with the slopes of roots of non-smooth bases made finite where the
+    base vanishes: b**m with -1 < m < 0 (from d(b**n), 0 < n < 1) and abs in b takes 0 at
+    b = 0, as in _root_slope (x*sqrt(abs(x)) has the slope sqrt|x| + x sign(x)/(2 sqrt|x|),
+    0/0 at x = 0). Smooth bases (v**2 + eps**2, a regularised speed) are left as they are."""
+    swap = {p: sp.Piecewise((p, sp.Ne(p.base, 0)), (sp.Integer(0), True)) for p in d.atoms(sp.Pow)
+            if p.exp.is_number and p.exp.is_real and -1 < p.exp < 0 and p.base.has(sp.Abs)
+            and not p.base.is_positive}
+    return d.xreplace(swap) if swap else d
 
 
 def item_targets(item) -> tuple:

@@ -137,3 +137,14 @@ def test_root_slopes_print_finite_at_the_kink(law):
             continue
         h = 1e-6
         assert slope(xv) == pytest.approx((f(xv + h) - f(xv - h)) / (2 * h), rel=1e-6)
+
+
+def test_slope_that_sympy_derives_is_finite_at_the_kink():
+    # a 1.5-power damper: sympy's own slope sqrt|x| + x·sign(x)/(2 sqrt|x|) is 0/0 at x = 0
+    from bgc.codegen.printer import scalar_code
+    x = sym("x")
+    d = fast_diff(2 * x * sp.sqrt(sp.Abs(x)), x)
+    slope = eval(f"lambda x: {scalar_code(d)}", {"math": math, "_sign": lambda v: float(v > 0) - float(v < 0)})
+    assert slope(0.0) == 0.0
+    for xv in (-0.7, 0.3, 1.9):
+        assert slope(xv) == pytest.approx(3 * math.sqrt(abs(xv)), rel=1e-12)
