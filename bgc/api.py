@@ -142,7 +142,10 @@ def load_model(path: str | Path, text: str | None = None) -> tuple[BondGraph | N
     return graph, doc, diags
 
 
-def check_model(path: str | Path, preferred: str = "integral", text: str | None = None) -> CheckReport:
+def check_model(path: str | Path, preferred: str = "integral", text: str | None = None,
+                strict: bool = False, simulation: bool = True) -> CheckReport:
+    """Check one model. With `simulation`, a model in derivative causality is also tested
+    for what `bgc simulate` would refuse (BGC501): a warning, an error when `strict`."""
     report = CheckReport(str(path))
     graph, doc, diags = load_model(path, text)
     report.doc, report.diagnostics = doc, diags
@@ -164,6 +167,8 @@ def check_model(path: str | Path, preferred: str = "integral", text: str | None 
     eqs, d = derive_equations(causal)
     report.equations = eqs
     report.diagnostics += [_in_instance(x, doc) for x in d]
+    if simulation and eqs is not None and preferred == "integral" and eqs.derivative:
+        report.diagnostics += [_in_instance(x, doc) for x in _simulation_problems(eqs, graph, strict)]
     if preferred == "derivative":
         from .analysis.structural import structural_analysis
         report.structural = structural_analysis(graph)
@@ -178,6 +183,20 @@ def check_model(path: str | Path, preferred: str = "integral", text: str | None 
             from .errors import Diagnostic as _D
             report.diagnostics.append(_D("BGC406", Severity.NOTE, f"the model is {verdict}", None))
     return report
+
+
+def _simulation_problems(eqs: EquationSet, graph, strict: bool) -> list[Diagnostic]:
+    from dataclasses import replace
+    from .passes.reduce import derivative_causality_problems
+    out = []
+    for d in derivative_causality_problems(eqs):
+        d = _locate(d, graph)
+        if not strict:
+            d = replace(d, severity=Severity.WARNING,
+                        notes=tuple(d.notes) + ("bgc simulate refuses this model; `bgc check --strict` makes this "
+                                                "an error",))
+        out.append(d)
+    return out
 
 
 def _in_instance(d: Diagnostic, doc) -> Diagnostic:
@@ -235,7 +254,7 @@ def _looks_like_model(f: Path) -> bool:
     return any(line.startswith("bgc:") for line in lines) and not any(line.startswith("scenario:") for line in lines)
 
 
-def check(paths, preferred: str = "integral") -> list[CheckReport]:
+def check(paths, preferred: str = "integral", strict: bool = False) -> list[CheckReport]:
     if isinstance(paths, (str, Path)):
         paths = [paths]
     if preferred not in {"integral", "derivative"}:
@@ -245,14 +264,14 @@ def check(paths, preferred: str = "integral") -> list[CheckReport]:
         where = ", ".join(_shorter(str(p), 200) for p in paths)
         raise UsageError(f"nothing to check: no model files (*.yaml or *.yml with a 'bgc:' line and no "
                          f"'scenario:' line) in {where}")
-    return [check_model(p, preferred) for p in files]
+    return [check_model(p, preferred, strict=strict) for p in files]
 
 
 def compile_model(path: str | Path, text: str | None = None) -> StateEquations:
     """Model file → StateEquations, or ModelError with every diagnostic."""
     if text is None and file_problem(path) == "No such file or directory":
         raise UsageError(f"no such file: {path}")  # other problems are located errors of load_source
-    report = check_model(path, text=text)
+    report = check_model(path, text=text, simulation=False)  # reduce_equations below reports BGC501
     if not report.valid or report.equations is None:
         raise ModelError(report.diagnostics, report.doc)
     se, d = reduce_equations(report.equations)

@@ -734,6 +734,20 @@ def make_functions(mod, params, inputs, audit: bool, hybrid: Hybrid | None = Non
     return fun, (jac if getattr(mod, "HAS_JACOBIAN", True) else None)
 
 
+def _audit_finite_at_start(mod, prep: Prepared, hybrid) -> bool:
+    """Whether the audit powers are finite at the initial state. A reaction's dissipation
+    A·ξ̇ is infinite while a product's amount is zero (its potential R T log(k q) is −∞):
+    integrable, but not by a quadrature state of the solver; such a run goes without the
+    audit (no energy balance) rather than failing at t = 0."""
+    t0 = float(prep.t_eval[0])
+    u = [s.scalar(t0) for s in prep.inputs] + (list(hybrid.d) if hybrid is not None else
+                                               list(getattr(mod, "DISCRETE_INITIAL", ())))
+    try:
+        return all(math.isfinite(v) for v in mod.audit_powers(t0, prep.x0.tolist(), u, tuple(prep.params)))
+    except (ValueError, ZeroDivisionError, OverflowError):
+        return False
+
+
 def _functions(mod, params, inputs, audit, hybrid, method):
     """make_functions, told the solver method when it takes it (sparse or dense Jacobian)."""
     import inspect
@@ -757,6 +771,8 @@ def run_prepared(prep: Prepared, progress=None, timeout: float | None = None, in
     audit = any(r.startswith(("energy.", "power.", "audit.")) for r in prep.record) and (
         len(mod.ENERGIES) + len(mod.SOURCES) + len(mod.DISSIPATORS) > 0)
     s = sc.solver
+    audit_wanted = audit
+    audit = audit and _audit_finite_at_start(mod, prep, None)
     y0 = np.concatenate([prep.x0, [0.0, 0.0]]) if audit else prep.x0
     wall = _time.perf_counter()
     hybrid = None
@@ -805,6 +821,9 @@ def run_prepared(prep: Prepared, progress=None, timeout: float | None = None, in
     }
     if events is not None:
         prov["events_fired"] = len(events["time"])
+    if audit_wanted and not audit:
+        prov["audit"] = "skipped: the audit powers are not finite at the initial state (e.g. a reaction " \
+                        "whose product starts at zero); no energy balance"
     units = dict(zip(mod.PARAMETERS, mod.PARAMETER_UNITS))
     result = SimulationResult(
         time=outcome.t.copy(), signals=signals,

@@ -238,6 +238,12 @@ def derive_equations(causal: CausalGraph) -> tuple[EquationSet | None, list[Diag
             continue
         if kind.is_junction:
             continue
+        if el.name in causal.derivative and kind.state and not kind.field:
+            # the eliminated state is a function of the port variable, q = φ⁻¹(e) or p = φ⁻¹(f):
+            # defined like any other variable, so that signals, controllers, modulated elements
+            # and `record:` may read C1.q or I2.p
+            d = next(a for a in raw if a.origin == el.name and a.expr.has(Ddt))
+            raw.append(Assignment(ctx.own(kind.state), d.expr.args[0], el.name))
         for p in el.ports:
             b = g.bonds[p.bond]
             be, bf = sym(f"{b.name}.e"), sym(f"{b.name}.f")
@@ -270,9 +276,10 @@ def derive_equations(causal: CausalGraph) -> tuple[EquationSet | None, list[Diag
                 en = en.xreplace({ctx.own(kind.state): arg})
             if en is not None:
                 energies.append((el.name, en))
-        if kind.role == "storage" and kind.field and en is None:
+        if kind.role == "storage" and kind.energy is not None and en is None:
             diags.append(warning("BGC404", f"{kind.name} '{el.name}': no closed-form stored energy; the energy "
-                                 "audit leaves this field out", el.span, subject=el.name))
+                                 f"audit leaves this {'field' if kind.field else 'element'} out", el.span,
+                                 subject=el.name))
         if kind.role == "source":
             supplied.append((el.name, ctx.e("port") * ctx.f("port")))
         if kind.power_loss is not None:

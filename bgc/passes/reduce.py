@@ -79,13 +79,112 @@ def fast_diff(expr: sp.Expr, s: sp.Symbol) -> sp.Expr:
         return sp.Piecewise((fast_diff(first, s), wins), (fast_diff(rest, s), True))
     if expr.is_Pow and s not in expr.exp.free_symbols:  # chain rule: d(b^n) = n b^(n-1) db
         b, n = expr.base, expr.exp
-        return n * b ** (n - 1) * fast_diff(b, s)
+        return _root_slope(b, n, n * b ** (n - 1) * fast_diff(b, s))
     d = sp.diff(expr, s)
     if d.has(sp.Derivative, sp.Subs, sp.re, sp.im, sp.Heaviside, sp.DiracDelta):
         # sympy could not finish (sign, or arguments it cannot prove real), or wrote min/max
         # slopes as Heaviside steps that cannot always be printed: by hand
         return _chain_rule(expr, s)
-    return d
+    return _finite_roots(d)
+
+
+def _root_slope(base: sp.Expr, n: sp.Expr, slope: sp.Expr) -> sp.Expr:
+    """The slope of base**n, finite where the law is finite.
+
+    For 0 < n < 1 (sqrt(abs(e)), an orifice law) b**n is finite at b = 0 but its slope
+    n b**(n-1) is not: evaluated there it divides by zero (or, for a base that rounding
+    makes slightly negative, turns complex). The Jacobian takes 0 at that one point:
+    an implicit solver uses the Jacobian only in its Newton iteration, which converges
+    with any finite approximation (or retries with a smaller step, where the slope is
+    finite again), while the right-hand side itself stays exact.
+    """
+    if n.is_number and n.is_real and 0 < n < 1 and not base.is_positive:
+        return sp.Piecewise((slope, sp.Ne(base, 0)), (sp.Integer(0), True))
+    return slope
+
+
+def _power_of(base: sp.Expr, a: sp.Expr) -> sp.Expr:
+    """exp(a·log(b)) as a power of b, real wherever the log was.
+
+    Equal to b**a for b > 0, where log(b) is defined. For an integer a or a base that
+    cannot be negative, b**a is real everywhere and extends the law continuously to
+    b = 0 (a species that starts at zero: (k q)**a = 0). Otherwise (a fractional or
+    symbolic exponent of a base that may turn negative, where log(b) is undefined and
+    b**a would be complex) the base is clipped at zero.
+    """
+    if a.is_integer or base.is_nonnegative:
+        return base ** a
+    return sp.Max(base, 0) ** a
+
+
+def _exp_of_logs(arg: sp.Expr) -> sp.Expr | None:
+    """exp(Σ a_i log(b_i) + c) as Π b_i**a_i · exp(c), or None if the argument is not of
+    that form (a log inside a nonlinear function, or no log at all)."""
+    arg = sp.expand(arg, deep=False, mul=True, multinomial=False, power_exp=False, power_base=False,
+                    log=False)
+    powers, rest = [], []
+    for term in sp.Add.make_args(arg):
+        if not term.has(sp.log):
+            rest.append(term)
+            continue
+        coeff, logs = term.as_independent(sp.log, as_Add=False)
+        if not isinstance(logs, sp.log):
+            return None
+        powers.append(_power_of(logs.args[0], coeff))
+    if not powers:
+        return None
+    return sp.Mul(*powers) * sp.exp(sp.Add(*rest))
+
+
+def simplify_exp_log(kept: list[Assignment], loop_vars: set, max_ops: int = 400) -> list[Assignment]:
+    """Rewrite exp(…) of logarithms as powers in the sorted assignments.
+
+    A species whose potential is μ = R T log(k q) enters every mass-action rate as
+    exp(μ/(R T)) = k q: evaluated as written, a species that starts at q = 0 stops the
+    run with log(0) although the rate is 0 there. Into each exp argument that depends on
+    a log, the definitions that carry that log are inlined (memoised, only those, and
+    not the variables of nonlinear loops); if the expanded argument is a sum of
+    a·log(b) terms and log-free terms, exp becomes Π b**a · exp(rest) (see _power_of
+    for the signs). Anything else is left as it was. The potentials themselves still
+    exist (signals, the energy audit) but no rate needs them any more.
+    """
+    carries: dict = {}   # target -> its definition with the log-carrying symbols inlined
+    out = []
+    for a in kept:
+        expr = a.expr
+        if expr.has(sp.exp):
+            swap = {}
+            for e in expr.atoms(sp.exp):
+                (arg,) = e.args
+                inline = {x: carries[x] for x in arg.free_symbols if x in carries}
+                full = arg.xreplace(inline) if inline else arg
+                if not full.has(sp.log) or sp.count_ops(full) > max_ops:
+                    continue
+                new = _exp_of_logs(full)
+                if new is not None:
+                    swap[e] = new
+            if swap:
+                expr = expr.xreplace(swap)
+                a = Assignment(a.target, expr, a.origin)
+        out.append(a)
+        if a.target not in loop_vars:
+            inline = {x: carries[x] for x in expr.free_symbols if x in carries}
+            if inline or expr.has(sp.log):
+                carried = expr.xreplace(inline) if inline else expr
+                if sp.count_ops(carried) <= max_ops:  # beyond that no exp argument would take it
+                    carries[a.target] = carried
+    return out
+
+
+def _finite_roots(d: sp.Expr) -> sp.Expr:
+    """sympy's derivative with the slopes of roots of non-smooth bases made finite where the
+    base vanishes: b**m with -1 < m < 0 (from d(b**n), 0 < n < 1) and abs in b takes 0 at
+    b = 0, as in _root_slope (x*sqrt(abs(x)) has the slope sqrt|x| + x sign(x)/(2 sqrt|x|),
+    0/0 at x = 0). Smooth bases (v**2 + eps**2, a regularised speed) are left as they are."""
+    swap = {p: sp.Piecewise((p, sp.Ne(p.base, 0)), (sp.Integer(0), True)) for p in d.atoms(sp.Pow)
+            if p.exp.is_number and p.exp.is_real and -1 < p.exp < 0 and p.base.has(sp.Abs)
+            and not p.base.is_positive}
+    return d.xreplace(swap) if swap else d
 
 
 def item_targets(item) -> tuple:
@@ -215,21 +314,43 @@ def eliminate_derivative_causality(eqs: EquationSet, kept: list[Assignment], rat
     return front + rest
 
 
-def reduce_equations(eqs: EquationSet, jacobian: bool = True) -> tuple[StateEquations | None, list[Diagnostic]]:
-    diags: list[Diagnostic] = []
+def _explicit_assignments(eqs: EquationSet, diags: list):
+    """Aliases folded, exp∘log simplified, nonlinear loops as implicit blocks, derivative
+    causality eliminated: (kept, alias, rates, nonlinear loops), or None (BGC501 in diags)."""
     nonlinear = [loop for loop in eqs.loops if not loop.linear]
     if nonlinear and eqs.derivative:
         diags.append(error("BGC501", "a model with both derivative causality and a nonlinear algebraic loop "
                            "is not simulated yet", None, subject=eqs.derivative[0]))
-        return None, diags
+        return None
     kept, alias = fold_aliases(eqs.assignments)
     rates = [_resolve(r, alias) for r in eqs.rates]
+    loop_vars = {sym(v) for loop in eqs.loops for v in loop.variables}
+    kept = simplify_exp_log(kept, loop_vars)
     if nonlinear:
         kept = _implicit_blocks(kept, alias, nonlinear)
     if eqs.derivative:
         kept = eliminate_derivative_causality(eqs, kept, rates, diags, alias)
         if kept is None:
-            return None, diags
+            return None
+    return kept, alias, rates, nonlinear
+
+
+def derivative_causality_problems(eqs: EquationSet) -> list[Diagnostic]:
+    """Why `bgc simulate` would refuse the model (BGC501), for `bgc check`: only a model
+    with derivative causality can be refused, and only then is the elimination tried
+    (the rest of the reduction, f and the Jacobian, is not built)."""
+    diags: list[Diagnostic] = []
+    if eqs.derivative:
+        _explicit_assignments(eqs, diags)
+    return diags
+
+
+def reduce_equations(eqs: EquationSet, jacobian: bool = True) -> tuple[StateEquations | None, list[Diagnostic]]:
+    diags: list[Diagnostic] = []
+    got = _explicit_assignments(eqs, diags)
+    if got is None:
+        return None, diags
+    kept, alias, rates, nonlinear = got
     # substitute only what the state rates and stored energies use: a signal read only by
     # a controller or an output stays a sorted assignment (fully substituting a chain of
     # clamps grows exponentially with its depth)
