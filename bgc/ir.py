@@ -255,7 +255,8 @@ class EquationSet:
 @dataclass(frozen=True)
 class StateEquations:
     """ẋ = f(x, u, p, t) with f reduced to states, inputs, parameters and t;
-    jacobian[i][j] = ∂f_i/∂x_j (sparse: dict of (i, j) → expr)."""
+    jacobian: (i, j, ∂f_i/∂x_j) for the nonzero entries, over the compact targets and the
+    derivative assignments of jac_items (not substituted down to the states)."""
 
     equations: EquationSet
     f: tuple[sp.Expr, ...]
@@ -265,6 +266,8 @@ class StateEquations:
     rates: tuple[sp.Expr, ...] = ()                 # ẋ in terms of compact targets (for code)
     energies: tuple[tuple[str, sp.Expr], ...] = ()  # stored energies in terms of states and parameters
     has_jacobian: bool = True                       # False when implicit blocks make ∂f/∂x numeric
+    jac_items: tuple = ()                           # assignments the Jacobian entries read (forward mode)
+    audit_jacobian: tuple[tuple[int, int, sp.Expr], ...] = ()  # ∂(supplied, dissipated power)/∂x
 
     @property
     def blocks(self) -> tuple:

@@ -165,6 +165,53 @@ def _block_functions(b: ImplicitBlock) -> list[str]:
     return out
 
 
+def _values_list(exprs, indent="    ") -> list[str]:
+    """`_v = [...]` over many lines, in chunks (one huge literal line is hard to read and diff)."""
+    out = [f"{indent}_v = ["]
+    for k in range(0, len(exprs), 8):
+        out.append(f"{indent}    " + ", ".join(scalar_code(e) for e in exprs[k:k + 8]) + ",")
+    out.append(f"{indent}]")
+    return out
+
+
+def _sparse_jacobian(name, const, entries, shape, se, states, inputs, params, unpack, doc) -> list[str]:
+    """A Jacobian as its CSC pattern (constants), a function of its values and a dense wrapper.
+
+    The entries read the compact targets and their derivative assignments (se.jac_items),
+    so the function evaluates those first, each once."""
+    order = sorted(range(len(entries)), key=lambda k: (entries[k][1], entries[k][0]))
+    entries = [entries[k] for k in order if entries[k][2] != 0]
+    indptr = [0] * (shape[1] + 1)
+    for _, j, _ in entries:
+        indptr[j + 1] += 1
+    for j in range(shape[1]):
+        indptr[j + 1] += indptr[j]
+    exprs = [e for _, _, e in entries]
+    roots = set().union(*[e.free_symbols for e in exprs]) if exprs else set()
+    body = _needed(se.jac_items, roots)
+    used = roots | set().union(*[_free(a) for a in body]) if body else roots
+    out = [f"{const}_SHAPE = {tuple(shape)!r}",
+           f"{const}_INDPTR = {tuple(indptr)!r}",
+           f"{const}_INDICES = {tuple(i for i, _, _ in entries)!r}",
+           f"_{const}_ROWS = numpy.array({const}_INDICES, dtype=numpy.intp)",
+           f"_{const}_COLS = numpy.repeat(numpy.arange({shape[1]}), numpy.diff({const}_INDPTR))",
+           "", "",
+           f"def {name}_values(t, x, u, p):",
+           f'    """{doc}: the nonzero entries in the CSC order of {const}_INDPTR, {const}_INDICES."""']
+    out += unpack([v if sym(v) in used else "_" for v in states], "x")
+    out += unpack([v if sym(v) in used else "_" for v in inputs], "u")
+    out += unpack([v if sym(v) in used else "_" for v in params], "p")
+    out += _lines(body, scalar_code)
+    out += _values_list(exprs)
+    out += ["    return numpy.array(_v, dtype=float)", "", "",
+            f"def {name}(t, x, u, p):",
+            f'    """{doc}: dense array {shape[0]} × {shape[1]}."""',
+            f"    _J = numpy.zeros({const}_SHAPE)",
+            f"    _J[_{const}_ROWS, _{const}_COLS] = {name}_values(t, x, u, p)",
+            "    return _J", "", ""]
+    return out
+
+
 def generate_module(se: StateEquations, model_sha256: str = "", source_file: str = "") -> GeneratedModule:
     eqs = se.equations
     g = eqs.causal.graph
@@ -198,6 +245,7 @@ def generate_module(se: StateEquations, model_sha256: str = "", source_file: str
         "",
         "    dx/dt = rhs(t, x, u, p)      state derivatives",
         "    jac(t, x, u, p)              ∂rhs/∂x (dense, n × n)",
+        "    jac_values(t, x, u, p)       ∂rhs/∂x, nonzero entries in the CSC pattern JAC_INDPTR, JAC_INDICES",
         "    signals(t, X, U, p)          every effort and flow over a time grid (X: n × m)",
         "",
         "State vector x:",
@@ -256,20 +304,10 @@ def generate_module(se: StateEquations, model_sha256: str = "", source_file: str
     out += _lines(body, scalar_code)
     out.append("    return numpy.array([" + ", ".join(scalar_code(r) for r in se.rates) + "])")
     out += ["", ""]
-    # jacobian
-    jac_syms = set().union(*[e.free_symbols for _, _, e in se.jacobian]) if se.jacobian else set()
-    out.append("def jac(t, x, u, p):")
-    out.append('    """Jacobian ∂(dx/dt)/∂x, derived symbolically'
-               + ('."""' if se.has_jacobian else ' (not available: implicit blocks; solvers estimate it)."""'))
-    jused = lambda names: [x if sym(x) in jac_syms else "_" for x in names]  # noqa: E731
-    out += unpack(jused(states), "x")
-    out += unpack(jused(inputs), "u")
-    out += unpack(jused(params), "p")
-    out.append(f"    _J = numpy.zeros(({n}, {n}))")
-    for i, j, e in se.jacobian:
-        out.append(f"    _J[{i}, {j}] = {scalar_code(e)}")
-    out.append("    return _J")
-    out += ["", ""]
+    # jacobian: sparse, pattern fixed here (CSC order), values by jac_values; jac is dense
+    out += _sparse_jacobian("jac", "JAC", se.jacobian, (n, n), se, states, inputs, params, unpack,
+                            "∂(dx/dt)/∂x, derived symbolically" if se.has_jacobian else
+                            "∂(dx/dt)/∂x (not available: implicit blocks; solvers estimate it)")
     # signals, vectorised
     all_vars = [str(a.target) for a in eqs.assignments]
     out.append(f"SIGNALS = {tuple(all_vars)!r}")
@@ -342,38 +380,9 @@ def generate_module(se: StateEquations, model_sha256: str = "", source_file: str
     out.append("    }")
     out += ["", ""]
     # ∂(audit powers)/∂x, so that implicit solvers see the audit integrals' true coupling
-    has_audit_jac = not se.blocks
-    if has_audit_jac:
-        from ..passes.reduce import fast_diff
-        # substitute only what the power terms use (a chain of clamps read by a controller
-        # would grow exponentially if substituted)
-        roots = set().union(*[e.xreplace(alias).free_symbols for _, e in list(eqs.supplied) + list(eqs.dissipated)])
-        full: dict = {}
-        for a in _needed(se.compact, roots):
-            full[a.target] = a.expr.xreplace(full) if full else a.expr
-        rows = []
-        index = {sym(x): j for j, x in enumerate(states)}
-        for terms in (eqs.supplied, eqs.dissipated):
-            # per element: each power term is local, so this stays linear in model size
-            acc: dict = {}
-            for _, e in terms:
-                pf = e.xreplace(alias).xreplace(full)
-                for x in pf.free_symbols & index.keys():
-                    acc[index[x]] = acc.get(index[x], 0) + fast_diff(pf, x)
-            rows.append(sorted(acc.items()))
-        ajs = set().union(*[e.free_symbols for r in rows for _, e in r]) if any(rows) else set()
-        out.append("def audit_jac(t, x, u, p):")
-        out.append('    """∂(supplied, dissipated power)/∂x: array (2, n)."""')
-        out += unpack([v if sym(v) in ajs else "_" for v in states], "x")
-        out += unpack([v if sym(v) in ajs else "_" for v in inputs], "u")
-        out += unpack([v if sym(v) in ajs else "_" for v in params], "p")
-        out.append(f"    _A = numpy.zeros((2, {n}))")
-        for i, r in enumerate(rows):
-            for j, e in r:
-                if e != 0:
-                    out.append(f"    _A[{i}, {j}] = {scalar_code(e)}")
-        out.append("    return _A")
-        out += ["", ""]
+    if se.has_jacobian and not se.blocks:
+        out += _sparse_jacobian("audit_jac", "AUDIT_JAC", se.audit_jacobian, (2, n), se, states, inputs, params,
+                                unpack, "∂(supplied, dissipated power)/∂x")
     out.append("def audit_powers(t, x, u, p):")
     out.append('    """(total power supplied by sources, total power dissipated by R elements)."""')
     out += unpack([x if sym(x) in aused else "_" for x in states], "x")

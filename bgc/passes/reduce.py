@@ -241,15 +241,76 @@ def reduce_equations(eqs: EquationSet, jacobian: bool = True) -> tuple[StateEqua
             continue
         full[a.target] = a.expr.xreplace(full) if full else a.expr
     f = tuple(r.xreplace(full) for r in rates)
-    jac = []
     has_jac = jacobian and not nonlinear
+    jac, audit_jac, jac_items = (), (), ()
     if has_jac:
-        index = {s: j for j, s in enumerate(eqs.states)}
-        for i, fi in enumerate(f):
-            for s in sorted(fi.free_symbols & index.keys(), key=index.get):
-                d = fast_diff(fi, s)
-                if d != 0:
-                    jac.append((i, index[s], d))
+        # the audit powers' rows too: implicit solvers then see the audit integrals' coupling
+        audit = [sp.Add(*[_resolve(e, alias) for _, e in terms]) for terms in (eqs.supplied, eqs.dissipated)]
+        jac_items, rows = forward_jacobian(kept, list(rates) + audit, eqs.states)
+        jac = tuple((i, j, d) for i, row in enumerate(rows[:len(rates)]) for j, d in row)
+        audit_jac = tuple((i, j, d) for i, row in enumerate(rows[len(rates):]) for j, d in row)
     energies = tuple((n, e.xreplace(full)) for n, e in energies_raw)
     outputs = {k: _resolve(v, alias) for k, v in alias.items()}  # inside a loop an alias may name another
-    return StateEquations(eqs, f, tuple(jac), tuple(kept), outputs, tuple(rates), energies, has_jac), diags
+    return StateEquations(eqs, f, jac, tuple(kept), outputs, tuple(rates), energies, has_jac,
+                          jac_items, audit_jac), diags
+
+
+def derivative_symbol(target: sp.Symbol, j: int) -> sp.Symbol:
+    """The symbol of ∂target/∂x_j in generated code (a leading underscore: no model name has one)."""
+    return sym(f"_d{j}_{target.name}")
+
+
+def _accumulate(expr: sp.Expr, deriv: dict, index: dict) -> dict:
+    """{j: ∂expr/∂x_j} by the chain rule through the symbols expr reads: states (∂ = 1) and
+    compact targets whose own derivatives are known. A sum is taken term by term, so a
+    long sum (the total dissipated power) costs linear time."""
+    acc: dict = {}
+    for term in (expr.args if expr.is_Add else (expr,)):
+        for d in term.free_symbols:
+            if d in index:
+                dd = {index[d]: sp.Integer(1)}
+            else:
+                dd = deriv.get(d)
+                if not dd:
+                    continue
+            pd = fast_diff(term, d)
+            if pd == 0:
+                continue
+            for j, v in dd.items():
+                acc.setdefault(j, []).append(pd if v == 1 else pd * v)
+    out = {}
+    for j in sorted(acc):
+        v = sp.Add(*acc[j])
+        if v != 0:
+            out[j] = v
+    return out
+
+
+def forward_jacobian(items, exprs, states) -> tuple[tuple, list]:
+    """∂exprs/∂states in forward mode over the sorted assignments.
+
+    Each compact target v := e(w...) gets ∂v/∂x_j = Σ_w ∂e/∂w · ∂w/∂x_j for the states x_j
+    it depends on; a derivative that is not a number or a symbol becomes an assignment of
+    its own (derivative_symbol), so that every intermediate and every partial derivative
+    is computed once, as in the rates themselves. Returns (items, rows): the assignments
+    to evaluate, in order (the targets the derivatives read, each followed by its
+    derivatives), and for each expr the sorted [(j, ∂expr/∂x_j)] over its nonzero entries.
+    The pattern of the rows is the Jacobian's sparsity, known at compile time.
+    """
+    index = {s: j for j, s in enumerate(states)}
+    roots = set().union(*[e.free_symbols for e in exprs]) if exprs else set()
+    deriv: dict = {}
+    out: list = []
+    for a in needed_items(items, roots):
+        if isinstance(a, ImplicitBlock):
+            raise ValueError("forward_jacobian: implicit blocks have no symbolic Jacobian")
+        out.append(a)
+        dv = _accumulate(a.expr, deriv, index)
+        for j, v in dv.items():
+            if not (v.is_Symbol or v.is_Number):
+                s = derivative_symbol(a.target, j)
+                out.append(Assignment(s, v, a.origin))
+                dv[j] = s
+        deriv[a.target] = dv
+    rows = [sorted(_accumulate(e, deriv, index).items()) for e in exprs]
+    return tuple(out), rows
