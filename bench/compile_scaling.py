@@ -18,9 +18,10 @@ from bgc.passes.equations import derive_equations
 from bgc.passes.reduce import reduce_equations
 
 
-def chain_model(n: int) -> str:
-    lines = ["bgc: 1", f"model: chain_{n}", "parameters:", "  m: {value: 1.0, unit: kg}",
-             "  k: {value: 1000.0, unit: N/m}", "  c: {value: 2.0, unit: N*s/m}",
+def chain_model(n: int, m: float = 1.0, k: float = 1000.0, c: float = 2.0) -> str:
+    """The cell ladder: per cell a 0-junction, a 1-junction with C (k) and R (c), a 1-junction with I (m)."""
+    lines = ["bgc: 1", f"model: chain_{n}", "parameters:", f"  m: {{value: {m!r}, unit: kg}}",
+             f"  k: {{value: {k!r}, unit: N/m}}", f"  c: {{value: {c!r}, unit: N*s/m}}",
              "inputs:", "  force: {unit: N}", "elements:", "  ground: {type: Sf, flow: 0}",
              "  m0: {type: '1'}", "  push: {type: Se, effort: force}"]
     bonds = ["ground -> m0"]

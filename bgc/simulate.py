@@ -397,13 +397,43 @@ def prepare(scenario_path: str | Path, overrides: dict | None = None, t_end: flo
                     output_grid(tspec.start, end, tspec.dt, tspec.points), record)
 
 
-def make_functions(mod, params, inputs, audit: bool, hybrid: Hybrid | None = None):
-    rhs, jac_fn, n = mod.rhs, mod.jac, len(mod.STATES)
+# From this many states on, Radau and BDF get the Jacobian as a scipy.sparse CSC matrix
+# (sparse LU); below it, dense. Measured with bench/stiff_chain.py --threshold (Radau and BDF,
+# chain cells of 2 states): at 20 states sparse and dense are within a few per cent of
+# each other, at 50 sparse is already faster, from 100 several times.
+SPARSE_MIN_STATES = 40
+SPARSE_METHODS = {"Radau", "BDF"}   # LSODA takes dense Jacobians only; explicit methods none
+
+
+def make_functions(mod, params, inputs, audit: bool, hybrid: Hybrid | None = None, method: str = "Radau",
+                   sparse: bool | None = None):
+    """(fun(t, y), jac(t, y) or None) for a generated module.
+
+    jac is a scipy.sparse CSC matrix (the pattern the module exports, values from its
+    jac_values) for Radau and BDF from SPARSE_MIN_STATES states on, dense otherwise; `sparse`
+    True/False forces either (benchmarks compare the two). With the energy audit the
+    system has n + 2 states: the audit rows (∂ power/∂x) join the Jacobian, the audit
+    columns are zero.
+    """
+    rhs, n = mod.rhs, len(mod.STATES)
     p = tuple(params)
     scalars = [s.scalar for s in inputs]
     if hybrid is not None and hybrid.d:
         d = hybrid.d  # mutated in place by controllers and events
         scalars = scalars + [(lambda t, i=i: d[i]) for i in range(len(d))]
+    has_jac = getattr(mod, "HAS_JACOBIAN", True)
+    values = getattr(mod, "jac_values", None)
+    audit_jac = getattr(mod, "audit_jac", None)
+    audit_values = getattr(mod, "audit_jac_values", None)
+    size = n + 2 if audit else n
+    if sparse is None:
+        sparse = method in SPARSE_METHODS and size >= SPARSE_MIN_STATES
+    sparse = bool(sparse) and method in SPARSE_METHODS and values is not None and (
+        not audit or audit_jac is None or audit_values is not None)
+
+    def u_of(t):
+        return [s(t) for s in scalars]
+
     if not audit:
         if not scalars:
             def fun(t, y):
@@ -415,29 +445,62 @@ def make_functions(mod, params, inputs, audit: bool, hybrid: Hybrid | None = Non
                 return rhs(t, y.tolist(), (u0(t),), p)
         else:
             def fun(t, y):
-                return rhs(t, y.tolist(), [s(t) for s in scalars], p)
+                return rhs(t, y.tolist(), u_of(t), p)
+        if not has_jac:
+            return fun, None
+        if sparse:
+            from scipy.sparse import csc_matrix
+            indptr = np.asarray(mod.JAC_INDPTR, dtype=np.int32)
+            indices = np.asarray(mod.JAC_INDICES, dtype=np.int32)
+
+            def jac(t, y):
+                return csc_matrix((values(t, y.tolist(), u_of(t), p), indices, indptr), shape=(n, n))
+            return fun, jac
+        jac_fn = mod.jac
 
         def jac(t, y):
-            return jac_fn(t, y.tolist(), [s(t) for s in scalars], p)
-        return fun, (jac if getattr(mod, "HAS_JACOBIAN", True) else None)
+            return jac_fn(t, y.tolist(), u_of(t), p)
+        return fun, jac
     powers = mod.audit_powers
 
     def fun(t, y):
         x = y[:n].tolist()
-        u = [s(t) for s in scalars]
-        ps, pd = powers(t, x, u, p)
-        return np.append(rhs(t, x, u, p), (ps, pd))
+        u = u_of(t)
+        return np.concatenate((rhs(t, x, u, p), powers(t, x, u, p)))
 
-    audit_jac = getattr(mod, "audit_jac", None)
+    if not has_jac:
+        return fun, None
+    if sparse:
+        from scipy.sparse import csc_matrix
+        # one CSC pattern for the (n + 2)² system: the state entries, then the audit rows,
+        # merged column by column once; each call permutes the two value vectors into it
+        cols = [np.repeat(np.arange(n), np.diff(mod.JAC_INDPTR))]
+        rows = [np.asarray(mod.JAC_INDICES, dtype=np.int64)]
+        if audit_values is not None:
+            cols.append(np.repeat(np.arange(n), np.diff(mod.AUDIT_JAC_INDPTR)))
+            rows.append(n + np.asarray(mod.AUDIT_JAC_INDICES, dtype=np.int64))
+        cols, rows = np.concatenate(cols), np.concatenate(rows)
+        perm = np.lexsort((rows, cols))
+        indices = rows[perm].astype(np.int32)
+        indptr = np.concatenate(([0], np.cumsum(np.bincount(cols, minlength=size)))).astype(np.int32)
+
+        def jac(t, y):
+            x, u = y[:n].tolist(), u_of(t)
+            v = values(t, x, u, p)
+            if audit_values is not None:
+                v = np.concatenate((v, audit_values(t, x, u, p)))
+            return csc_matrix((v[perm], indices, indptr), shape=(size, size))
+        return fun, jac
+    jac_fn = mod.jac
 
     def jac(t, y):
         J = np.zeros((n + 2, n + 2))
-        x, u = y[:n].tolist(), [s(t) for s in scalars]
+        x, u = y[:n].tolist(), u_of(t)
         J[:n, :n] = jac_fn(t, x, u, p)
         if audit_jac is not None:
             J[n:, :n] = audit_jac(t, x, u, p)
         return J
-    return fun, (jac if getattr(mod, "HAS_JACOBIAN", True) else None)
+    return fun, jac
 
 
 def run_prepared(prep: Prepared, progress=None):
@@ -449,7 +512,7 @@ def run_prepared(prep: Prepared, progress=None):
         len(mod.ENERGIES) + len(mod.SOURCES) + len(mod.DISSIPATORS) > 0)
     hybrid = Hybrid(mod, prep.params, [s.scalar for s in prep.inputs], float(prep.t_eval[0]), float(prep.t_eval[-1]))
     hybrid = hybrid if hybrid.active else None
-    fun, jac = make_functions(mod, prep.params, prep.inputs, audit, hybrid)
+    fun, jac = make_functions(mod, prep.params, prep.inputs, audit, hybrid, method=sc.solver.method)
     y0 = np.concatenate([prep.x0, [0.0, 0.0]]) if audit else prep.x0
     bps = sorted({b for s in prep.inputs for b in s.breakpoints})
     names = tuple(mod.STATES) + (("audit.supplied", "audit.dissipated") if audit else ())
