@@ -1,4 +1,8 @@
-"""The `bgc` command line: a thin typer layer over `bgc.api`."""
+"""The `bgc` command line: a thin typer layer over `bgc.api`.
+
+The command modules import the compiler (sympy) and the simulator (scipy) inside
+their functions: `bgc --version` and `bgc --help` load neither, `bgc check` no scipy.
+"""
 from __future__ import annotations
 
 import sys
@@ -54,15 +58,16 @@ app.command("tyre-curves")(_tyre.tyre_curves)
 
 def main(argv=None) -> int:
     """Console entry point: maps exceptions to exit codes (1 model, 2 usage, 3 internal)."""
-    from .render import print_diagnostics
-    debug = "--debug" in (argv if argv is not None else sys.argv[1:])
+    args = list(argv if argv is not None else sys.argv[1:])
+    debug = "--debug" in args
     try:
-        rc = app(args=argv, standalone_mode=False)
+        rc = app(args=args, standalone_mode=False)
         # click returns (does not raise) the code of typer.Exit without standalone mode
         return rc if isinstance(rc, int) else 0
     except SystemExit as exc:  # typer.Exit
         return int(exc.code or 0)
     except ModelError as exc:
+        from .render import print_diagnostics
         text = getattr(exc.doc, "text", None)
         if exc.doc is not None and getattr(exc.doc, "sources", None):
             print_diagnostics(exc.diagnostics, text, sys.stderr, doc=exc.doc)

@@ -7,10 +7,7 @@ from enum import Enum
 from pathlib import Path
 from typing import List, Optional
 
-import numpy as np
 import typer
-
-from .. import api
 
 
 class LinFormat(str, Enum):
@@ -48,6 +45,8 @@ def linearize(
 ) -> None:
     """A, B, C, D at an operating point, eigenvalues with natural frequencies and damping
     ratios, and every input→output transfer function."""
+    from .. import api  # here, not at import: `bgc --help` does not pay for sympy or scipy
+    import numpy as np
     lm = api.linearize(model, scenario=scenario, at=at, overrides=set_, inputs=_names(inputs),
                        outputs=_names(outputs))
     tfs = [(o, i, *lm.transfer_function(o, i)) for o in lm.outputs for i in lm.inputs]
@@ -125,6 +124,7 @@ def freqresp(
     coordinate), optionally with a Bode plot."""
     if not (0 < fmin < fmax):
         raise typer.BadParameter("need 0 < --fmin < --fmax")
+    from .. import api
     path, result = api.freqresp(model, output, scenario=scenario, at=at, overrides=set_, inputs=_names(inputs),
                                 outputs=_names(outputs), fmin=fmin, fmax=fmax, points=points, unit=unit.value,
                                 derivative=derivative)

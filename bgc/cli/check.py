@@ -8,8 +8,6 @@ from typing import List
 
 import typer
 
-from .. import api
-from .render import print_diagnostics
 
 
 class Preferred(str, Enum):
@@ -45,6 +43,8 @@ def check(
     verbose: bool = typer.Option(False, "--verbose", "-v", help="print the causality of every bond"),
 ) -> None:
     """Check model files: structure, laws and causality (SCAP). Exit 1 on model errors."""
+    from .. import api  # here, not at import: `bgc --help` does not pay for sympy
+    from .render import print_diagnostics
     reports = api.check(paths, preferred.value)
     for r in reports:  # report in file order, whatever the pass that found a problem
         r.diagnostics = _in_file_order(r.diagnostics)

@@ -6,12 +6,11 @@ from pathlib import Path
 
 import typer
 
-from .. import api
-from ..schema import MODEL_SCHEMA_FILE, model_json_schema, schema_text
 
 
 def elements(as_json: bool = typer.Option(False, "--json", help="print JSON")) -> None:
     """List every element kind: ports, laws, admissible causality."""
+    from .. import api  # here, not at import: `bgc --help` does not pay for sympy
     rows = api.elements_table()
     if as_json:
         print(json.dumps(rows, indent=2, ensure_ascii=False))
@@ -36,6 +35,7 @@ def schema(
 ) -> None:
     """Write the JSON Schemas of model (and scenario) files."""
     from ..scenario import SCENARIO_SCHEMA_FILE, scenario_json_schema
+    from ..schema import MODEL_SCHEMA_FILE, model_json_schema, schema_text
     files = {MODEL_SCHEMA_FILE: schema_text(model_json_schema()),
              SCENARIO_SCHEMA_FILE: schema_text(scenario_json_schema())}
     stale = []

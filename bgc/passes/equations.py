@@ -338,7 +338,9 @@ def derive_equations(causal: CausalGraph) -> tuple[EquationSet | None, list[Diag
                                  f"({len(comp)} variables): solved symbolically", loop_span,
                                  subject=(members or involved)[0]))
             for v, s in zip(comp, solved):
-                order.append(Assignment(v, sp.simplify(s) if sp.count_ops(s) < 200 else s, "loop:" + names))
+                # factor_terms, not simplify: common factors pulled out of these rational solutions
+                # at a tenth of the cost (simplify was most of `bgc check models/`)
+                order.append(Assignment(v, _tidy(s), "loop:" + names))
         else:
             diags.append(warning("BGC403", f"nonlinear algebraic loop through {names} ({len(comp)} variables)",
                                  loop_span, subject=(members or involved)[0],
@@ -357,6 +359,15 @@ def derive_equations(causal: CausalGraph) -> tuple[EquationSet | None, list[Diag
                         tuple(initial.get(s, 0.0) for s, _, _ in states), tuple(tables),
                         tuple(v for _, v in discrete), tuple(g.controllers), tuple(events))
     return eqset, diags
+
+
+def _tidy(expr: sp.Expr, limit: int = 200) -> sp.Expr:
+    """A linear loop's solution with common factors pulled out, when small (bounded by
+    count_ops) and when that makes it shorter."""
+    if sp.count_ops(expr) >= limit:
+        return expr
+    tidy = sp.factor_terms(expr)
+    return tidy if sp.count_ops(tidy) <= sp.count_ops(expr) else expr
 
 
 def state_description(eqs: EquationSet, i: int) -> str:

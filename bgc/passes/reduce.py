@@ -301,16 +301,21 @@ def forward_jacobian(items, exprs, states) -> tuple[tuple, list]:
     roots = set().union(*[e.free_symbols for e in exprs]) if exprs else set()
     deriv: dict = {}
     out: list = []
+    seen: dict = {}   # derivative expression -> the symbol that already holds it (value numbering)
     for a in needed_items(items, roots):
         if isinstance(a, ImplicitBlock):
             raise ValueError("forward_jacobian: implicit blocks have no symbolic Jacobian")
         out.append(a)
         dv = _accumulate(a.expr, deriv, index)
         for j, v in dv.items():
-            if not (v.is_Symbol or v.is_Number):
-                s = derivative_symbol(a.target, j)
-                out.append(Assignment(s, v, a.origin))
-                dv[j] = s
+            if _is_alias(v):          # a number or ±symbol: used in place
+                continue
+            if v in seen:             # the same slope elsewhere (1/m of every mass): computed once
+                dv[j] = seen[v]
+                continue
+            s = derivative_symbol(a.target, j)
+            out.append(Assignment(s, v, a.origin))
+            seen[v] = dv[j] = s
         deriv[a.target] = dv
     rows = [sorted(_accumulate(e, deriv, index).items()) for e in exprs]
     return tuple(out), rows
