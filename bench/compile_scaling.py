@@ -1,15 +1,27 @@
-"""Compile-time scaling: a chain of N mass–spring–damper cells.
+"""Compile-time scaling: a chain of N mass–spring–damper cells (the cell ladder).
 
-Prints, for N = 10, 100, 1000, the median wall time of each stage (check =
-load + build + causality, equations = sorted causal equations, reduce = state
-equations and Jacobian, codegen = Python module) and the growth ratio per 10×.
-Usage: python bench/compile_scaling.py [--sizes 10 100 1000] [--repeat 3]
+Prints, for each N, the median CPU time of each stage (check = load + build +
+causality, equations = sorted causal equations, reduce = state equations and
+Jacobian, codegen = Python module text and its byte-compilation), the total, the
+peak memory of the whole run so far (ru_maxrss), the growth exponent of the total
+between consecutive sizes (log t2/t1 / log N2/N1; 1.0 is linear), and, with
+--simulate, a short simulation of the compiled module (Radau with the sparse
+Jacobian, t = 0 … --t-end) to show that the module runs at that size.
+CPU time (process_time), not wall time: the machine may be shared.
+Targets: 10 000 cells under 30 s CPU and 1.5 GiB; exponent <= 1.1 from 1 000 to 10 000.
+
+Usage: python bench/compile_scaling.py [--sizes 10 100 1000 3000 10000] [--repeat 1] [--simulate]
 """
 from __future__ import annotations
 
 import argparse
+import math
+import resource
 import statistics
+import sys
+import tempfile
 import time
+from pathlib import Path
 
 from bgc.api import load_model
 from bgc.codegen.python_module import generate_module
@@ -36,43 +48,74 @@ def chain_model(n: int, m: float = 1.0, k: float = 1000.0, c: float = 2.0) -> st
     return "\n".join(lines) + "\n"
 
 
-def run_once(n: int) -> dict:
+def run_once(n: int) -> tuple[dict, str]:
     text = chain_model(n)
     t = {}
-    t0 = time.perf_counter()
+    t0 = time.process_time()
     graph, _, diags = load_model(f"chain_{n}.yaml", text=text)
     causal, d = assign_causality(graph)
-    t["check"] = time.perf_counter() - t0
+    t["check"] = time.process_time() - t0
     assert not [x for x in diags + d if x.is_error], diags + d
-    t0 = time.perf_counter()
+    t0 = time.process_time()
     eqs, _ = derive_equations(causal)
-    t["equations"] = time.perf_counter() - t0
-    t0 = time.perf_counter()
+    t["equations"] = time.process_time() - t0
+    t0 = time.process_time()
     se, _ = reduce_equations(eqs)
-    t["reduce"] = time.perf_counter() - t0
-    t0 = time.perf_counter()
+    t["reduce"] = time.process_time() - t0
+    t0 = time.process_time()
     gm = generate_module(se)
     compile(gm.source, "chain", "exec")
-    t["codegen"] = time.perf_counter() - t0
+    t["codegen"] = time.process_time() - t0
     t["states"] = len(eqs.states)
-    return t
+    return t, gm.source
+
+
+def simulate(source: str, n: int, t_end: float) -> str:
+    """Import the module and integrate it as `bgc simulate` would (make_functions, Radau)."""
+    import numpy as np
+    from scipy.integrate import solve_ivp
+    from bgc.codegen.cache import import_source
+    from bgc.simulate import make_functions
+
+    class Force:
+        scalar = staticmethod(lambda t: 1.0)
+
+    with tempfile.TemporaryDirectory() as d:
+        path = Path(d) / f"chain_{n}.py"
+        path.write_text(source)
+        mod = import_source(path, f"chain_{n}")
+    fun, jac = make_functions(mod, mod.PARAMETER_DEFAULTS, [Force()], audit=True, method="Radau")
+    y0 = np.zeros(len(mod.STATES) + 2)
+    t0 = time.process_time()
+    sol = solve_ivp(fun, (0.0, t_end), y0, method="Radau", jac=jac, rtol=1e-6, atol=1e-9)
+    cpu = time.process_time() - t0
+    return (f"simulated 0 … {t_end:g} s: {sol.message} ({cpu:.2f} s CPU, {sol.nfev} rhs, {sol.njev} jac, "
+            f"{type(jac(0.0, y0)).__name__})")
 
 
 def main() -> None:
     ap = argparse.ArgumentParser()
-    ap.add_argument("--sizes", type=int, nargs="+", default=[10, 100, 1000])
-    ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--sizes", type=int, nargs="+", default=[10, 100, 1000, 3000, 10000])
+    ap.add_argument("--repeat", type=int, default=1)
+    ap.add_argument("--simulate", action="store_true", help="also integrate each module briefly")
+    ap.add_argument("--t-end", type=float, default=0.01)
     args = ap.parse_args()
+    sys.setrecursionlimit(max(sys.getrecursionlimit(), 10_000))
     stages = ("check", "equations", "reduce", "codegen")
-    print(f"{'N':>6} {'states':>7} " + " ".join(f"{s:>10}" for s in stages) + f" {'total':>10}   (median of {args.repeat}, s)")
+    print(f"{'N':>6} {'states':>7} " + " ".join(f"{s:>10}" for s in stages)
+          + f" {'total':>10} {'peak MiB':>9} {'exponent':>9}   (CPU s, median of {args.repeat})")
     prev = None
     for n in args.sizes:
         runs = [run_once(n) for _ in range(args.repeat)]
-        med = {s: statistics.median(r[s] for r in runs) for s in stages}
+        med = {s: statistics.median(r[0][s] for r in runs) for s in stages}
         total = sum(med.values())
-        growth = f"  ×{total / prev:.1f} vs previous" if prev else ""
-        print(f"{n:>6} {runs[0]['states']:>7} " + " ".join(f"{med[s]:>10.3f}" for s in stages) + f" {total:>10.3f}{growth}")
-        prev = total
+        peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+        expo = f"{math.log(total / prev[1]) / math.log(n / prev[0]):>9.2f}" if prev else f"{'':>9}"
+        print(f"{n:>6} {runs[0][0]['states']:>7} " + " ".join(f"{med[s]:>10.3f}" for s in stages)
+              + f" {total:>10.3f} {peak:>9.0f} {expo}", flush=True)
+        if args.simulate:
+            print(f"{'':>15}{simulate(runs[0][1], n, args.t_end)}", flush=True)
+        prev = (n, total)
 
 
 if __name__ == "__main__":

@@ -338,8 +338,8 @@ def derive_equations(causal: CausalGraph) -> tuple[EquationSet | None, list[Diag
                                  f"({len(comp)} variables): solved symbolically", loop_span,
                                  subject=(members or involved)[0]))
             for v, s in zip(comp, solved):
-                # factor_terms, not simplify: common factors pulled out of these rational solutions
-                # at a tenth of the cost (simplify was most of `bgc check models/`)
+                # factor, not simplify: the same tidy quotient of polynomials for these rational
+                # solutions at a quarter of the cost (simplify was most of `bgc check models/`)
                 order.append(Assignment(v, _tidy(s), "loop:" + names))
         else:
             diags.append(warning("BGC403", f"nonlinear algebraic loop through {names} ({len(comp)} variables)",
@@ -362,11 +362,14 @@ def derive_equations(causal: CausalGraph) -> tuple[EquationSet | None, list[Diag
 
 
 def _tidy(expr: sp.Expr, limit: int = 200) -> sp.Expr:
-    """A linear loop's solution with common factors pulled out, when small (bounded by
-    count_ops) and when that makes it shorter."""
+    """A linear loop's solution factored, when small (bounded by count_ops) and when that
+    makes it shorter."""
     if sp.count_ops(expr) >= limit:
         return expr
-    tidy = sp.factor_terms(expr)
+    try:
+        tidy = sp.factor(expr)
+    except (sp.polys.polyerrors.PolynomialError, NotImplementedError):
+        return expr
     return tidy if sp.count_ops(tidy) <= sp.count_ops(expr) else expr
 
 

@@ -8,6 +8,7 @@
 #
 #     dx/dt = rhs(t, x, u, p)      state derivatives
 #     jac(t, x, u, p)              ∂rhs/∂x (dense, n × n)
+#     jac_values(t, x, u, p)       ∂rhs/∂x, nonzero entries in the CSC pattern JAC_INDPTR, JAC_INDICES
 #     signals(t, X, U, p)          every effort and flow over a time grid (X: n × m)
 #
 # State vector x:
@@ -97,7 +98,7 @@ def rhs(t, x, u, p):
     m_w, m_c, g, J_w, r_w, c_aero, C1, C2, C3, _, _, _, R_s, L_a, K_m, J_m, N_g, r_l, K_c, R_lm, K_re, i_cam, K_pad, mu_pad, r_disc, n_faces, v_eps, w_eps, _ = p
     body__f = body__p/(m_w + (1/4)*m_c)
     wheel__f = wheel__p/J_w
-    slip = (body__f - r_w*wheel__f)*((1/body__f) if (body__f > v_eps) else (1/v_eps))
+    slip = (body__f - r_w*wheel__f)*(((1/body__f) if (body__f > v_eps) else (1/v_eps)))
     mu = (C1*(1 - math.exp(-C2*abs(slip))) - C3*abs(slip))*_sign(slip)
     F_x = g*mu*(m_w + (1/4)*m_c)
     drag__e = body__f*c_aero*abs(body__f)
@@ -127,32 +128,67 @@ def rhs(t, x, u, p):
     return numpy.array([b2__e, b5__e, b9__e, b12__e, b15__f, r_lm__f, cam__out__f, body__f])
 
 
-def jac(t, x, u, p):
-    """Jacobian ∂(dx/dt)/∂x, derived symbolically."""
+JAC_SHAPE = (8, 8)
+JAC_INDPTR = (0, 3, 5, 7, 9, 13, 16, 20, 20)
+JAC_INDICES = (0, 1, 7, 0, 1, 2, 3, 2, 4, 3, 4, 5, 6, 4, 5, 6, 1, 4, 5, 6)
+_JAC_ROWS = numpy.array(JAC_INDICES, dtype=numpy.intp)
+_JAC_COLS = numpy.repeat(numpy.arange(8), numpy.diff(JAC_INDPTR))
+
+
+def jac_values(t, x, u, p):
+    """∂(dx/dt)/∂x, derived symbolically: the nonzero entries in the CSC order of JAC_INDPTR, JAC_INDICES."""
     body__p, wheel__p, _, _, _, _, pad__q, _ = x
     _, _, _, _ = u
     m_w, m_c, g, J_w, r_w, c_aero, C1, C2, C3, _, _, _, R_s, L_a, K_m, J_m, N_g, r_l, K_c, R_lm, K_re, i_cam, K_pad, mu_pad, r_disc, n_faces, v_eps, w_eps, _ = p
-    _J = numpy.zeros((8, 8))
-    _J[0, 0] = -c_aero*abs(body__p/(m_w + (1/4)*m_c))/(m_w + (1/4)*m_c) - body__p*c_aero*_sign(body__p/(m_w + (1/4)*m_c))/(m_w + (1/4)*m_c)**2 - g*(m_w + (1/4)*m_c)*(-C3*((((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))/(m_w + (1/4)*m_c) + (body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*((-(m_w + (1/4)*m_c)/body__p**2) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (0)))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))) + C1*C2*((((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))/(m_w + (1/4)*m_c) + (body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*((-(m_w + (1/4)*m_c)/body__p**2) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (0)))*math.exp(-C2*abs((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))
-    _J[0, 1] = -g*(m_w + (1/4)*m_c)*(C3*r_w*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))/J_w - C1*C2*r_w*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))*math.exp(-C2*abs((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))/J_w)*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))
-    _J[1, 0] = g*r_w*(m_w + (1/4)*m_c)*(-C3*((((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))/(m_w + (1/4)*m_c) + (body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*((-(m_w + (1/4)*m_c)/body__p**2) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (0)))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))) + C1*C2*((((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))/(m_w + (1/4)*m_c) + (body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*((-(m_w + (1/4)*m_c)/body__p**2) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (0)))*math.exp(-C2*abs((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))
-    _J[1, 1] = g*r_w*(m_w + (1/4)*m_c)*(C3*r_w*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))/J_w - C1*C2*r_w*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))*math.exp(-C2*abs((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))/J_w)*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))) - mu_pad*n_faces*r_disc*((1/2)*abs(K_pad*pad__q) + (1/2)*K_pad*pad__q)/(J_w*math.sqrt(w_eps**2 + wheel__p**2/J_w**2)) + mu_pad*n_faces*r_disc*wheel__p**2*((1/2)*abs(K_pad*pad__q) + (1/2)*K_pad*pad__q)/(J_w**3*(w_eps**2 + wheel__p**2/J_w**2)**(3/2))
-    _J[1, 6] = -mu_pad*n_faces*r_disc*wheel__p*((1/2)*K_pad + (1/2)*K_pad*_sign(K_pad*pad__q))/(J_w*math.sqrt(w_eps**2 + wheel__p**2/J_w**2))
-    _J[2, 2] = -R_s/L_a
-    _J[2, 3] = -K_m/J_m
-    _J[3, 2] = K_m/L_a
-    _J[3, 4] = -K_c*r_l/N_g
-    _J[4, 3] = r_l/(J_m*N_g)
-    _J[4, 4] = -K_c/R_lm
-    _J[4, 5] = K_re/R_lm
-    _J[4, 6] = K_pad/(R_lm*i_cam)
-    _J[5, 4] = K_c/R_lm
-    _J[5, 5] = -K_re/R_lm
-    _J[5, 6] = -K_pad/(R_lm*i_cam)
-    _J[6, 4] = K_c/(R_lm*i_cam)
-    _J[6, 5] = -K_re/(R_lm*i_cam)
-    _J[6, 6] = -K_pad/(R_lm*i_cam**2)
-    _J[7, 0] = 1/(m_w + (1/4)*m_c)
+    body__f = body__p/(m_w + (1/4)*m_c)
+    _d0_body__f = 1/(m_w + (1/4)*m_c)
+    wheel__f = wheel__p/J_w
+    _d1_wheel__f = 1/J_w
+    slip = (body__f - r_w*wheel__f)*(((1/body__f) if (body__f > v_eps) else (1/v_eps)))
+    _d0_slip = _d0_body__f*((body__f - r_w*wheel__f)*(((-1/body__f**2) if (body__f > v_eps) else (0))) + ((1/body__f) if (body__f > v_eps) else (1/v_eps)))
+    _d1_slip = -_d1_wheel__f*r_w*(((1/body__f) if (body__f > v_eps) else (1/v_eps)))
+    _d0_mu = _d0_slip*(-C3*_sign(slip) + C1*C2*math.exp(-C2*abs(slip))*_sign(slip))*_sign(slip)
+    _d1_mu = _d1_slip*(-C3*_sign(slip) + C1*C2*math.exp(-C2*abs(slip))*_sign(slip))*_sign(slip)
+    _d0_F_x = _d0_mu*g*(m_w + (1/4)*m_c)
+    _d1_F_x = _d1_mu*g*(m_w + (1/4)*m_c)
+    _d0_drag__e = _d0_body__f*(c_aero*abs(body__f) + body__f*c_aero*_sign(body__f))
+    _d0_b2__e = -_d0_F_x - _d0_drag__e
+    _d0_tyre_wheel__e = _d0_F_x*r_w
+    _d1_tyre_wheel__e = _d1_F_x*r_w
+    pad__e = K_pad*pad__q
+    F_clamp = (1/2)*pad__e + (1/2)*abs(pad__e)
+    _d6_F_clamp = (1/2)*K_pad + (1/2)*K_pad*_sign(pad__e)
+    tau_b = F_clamp*mu_pad*n_faces*r_disc
+    _d6_tau_b = _d6_F_clamp*mu_pad*n_faces*r_disc
+    _d1_brake__e = _d1_wheel__f*(tau_b/math.sqrt(w_eps**2 + wheel__f**2) - tau_b*wheel__f**2/(w_eps**2 + wheel__f**2)**(3/2))
+    _d6_brake__e = _d6_tau_b*wheel__f/math.sqrt(w_eps**2 + wheel__f**2)
+    _d1_b5__e = _d1_tyre_wheel__e - _d1_brake__e
+    _d2_l_a__f = 1/L_a
+    _d2_r_s__e = R_s*_d2_l_a__f
+    _d3_rotor__f = 1/J_m
+    _d3_motor__in__e = K_m*_d3_rotor__f
+    _d2_motor__out__e = K_m*_d2_l_a__f
+    _d4_lever__in__e = K_c*r_l/N_g
+    _d3_lever__out__f = _d3_rotor__f*r_l/N_g
+    _d6_cam__in__e = K_pad/i_cam
+    _d4_r_lm__f = K_c/R_lm
+    _d5_r_lm__f = -K_re/R_lm
+    _d6_r_lm__f = -_d6_cam__in__e/R_lm
+    _d4_cam__out__f = _d4_r_lm__f/i_cam
+    _d5_cam__out__f = _d5_r_lm__f/i_cam
+    _d6_cam__out__f = _d6_r_lm__f/i_cam
+    _v = [
+        _d0_b2__e, _d0_tyre_wheel__e, _d0_body__f, -_d1_F_x, _d1_b5__e, -_d2_r_s__e, _d2_motor__out__e, -_d3_motor__in__e,
+        _d3_lever__out__f, -_d4_lever__in__e, -_d4_r_lm__f, _d4_r_lm__f, _d4_cam__out__f, -_d5_r_lm__f, _d5_r_lm__f, _d5_cam__out__f,
+        -_d6_brake__e, -_d6_r_lm__f, _d6_r_lm__f, _d6_cam__out__f,
+    ]
+    return numpy.array(_v, dtype=float)
+
+
+def jac(t, x, u, p):
+    """∂(dx/dt)/∂x, derived symbolically: dense array 8 × 8."""
+    _J = numpy.zeros(JAC_SHAPE)
+    _J[_JAC_ROWS, _JAC_COLS] = jac_values(t, x, u, p)
     return _J
 
 
@@ -170,7 +206,7 @@ def signals(t, _X, _U, p):
     _full = numpy.ones_like(t)
     body__f = body__p/(m_w + (1/4)*m_c)
     wheel__f = wheel__p/J_w
-    slip = (body__f - r_w*wheel__f)*numpy.select([numpy.greater(body__f, v_eps),True], [body__f**(-1.0),v_eps**(-1.0)], default=numpy.nan)
+    slip = (body__f - r_w*wheel__f)*(numpy.select([numpy.greater(body__f, v_eps),True], [1/body__f,1/v_eps], default=numpy.nan))
     mu = (C1*(1 - numpy.exp(-C2*abs(slip))) - C3*abs(slip))*numpy.sign(slip)
     F_x = g*mu*(m_w + (1/4)*m_c)
     drag__e = body__f*c_aero*abs(body__f)
@@ -326,7 +362,7 @@ def powers(t, _X, _U, p):
     _full = numpy.ones_like(t)
     body__f = body__p/(m_w + (1/4)*m_c)
     wheel__f = wheel__p/J_w
-    slip = (body__f - r_w*wheel__f)*numpy.select([numpy.greater(body__f, v_eps),True], [body__f**(-1.0),v_eps**(-1.0)], default=numpy.nan)
+    slip = (body__f - r_w*wheel__f)*(numpy.select([numpy.greater(body__f, v_eps),True], [1/body__f,1/v_eps], default=numpy.nan))
     mu = (C1*(1 - numpy.exp(-C2*abs(slip))) - C3*abs(slip))*numpy.sign(slip)
     F_x = g*mu*(m_w + (1/4)*m_c)
     drag__e = body__f*c_aero*abs(body__f)
@@ -354,22 +390,69 @@ def powers(t, _X, _U, p):
     }
 
 
-def audit_jac(t, x, u, p):
-    """∂(supplied, dissipated power)/∂x: array (2, n)."""
+AUDIT_JAC_SHAPE = (2, 8)
+AUDIT_JAC_INDPTR = (0, 2, 4, 6, 6, 7, 8, 9, 9)
+AUDIT_JAC_INDICES = (0, 1, 0, 1, 0, 1, 1, 1, 1)
+_AUDIT_JAC_ROWS = numpy.array(AUDIT_JAC_INDICES, dtype=numpy.intp)
+_AUDIT_JAC_COLS = numpy.repeat(numpy.arange(8), numpy.diff(AUDIT_JAC_INDPTR))
+
+
+def audit_jac_values(t, x, u, p):
+    """∂(supplied, dissipated power)/∂x: the nonzero entries in the CSC order of AUDIT_JAC_INDPTR, AUDIT_JAC_INDICES."""
     body__p, wheel__p, l_a__p, _, cable__q, ret__q, pad__q, _ = x
     u_v, _, _, _ = u
     m_w, m_c, g, J_w, r_w, c_aero, C1, C2, C3, _, _, _, R_s, L_a, _, _, _, _, K_c, R_lm, K_re, i_cam, K_pad, mu_pad, r_disc, n_faces, v_eps, w_eps, _ = p
-    _A = numpy.zeros((2, 8))
-    _A[0, 0] = -g*(C1*(1 - math.exp(-C2*abs((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))) - C3*abs((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))) - body__p*g*(-C3*((((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))/(m_w + (1/4)*m_c) + (body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*((-(m_w + (1/4)*m_c)/body__p**2) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (0)))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))) + C1*C2*((((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))/(m_w + (1/4)*m_c) + (body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*((-(m_w + (1/4)*m_c)/body__p**2) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (0)))*math.exp(-C2*abs((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))) + g*r_w*wheel__p*(m_w + (1/4)*m_c)*(-C3*((((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))/(m_w + (1/4)*m_c) + (body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*((-(m_w + (1/4)*m_c)/body__p**2) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (0)))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))) + C1*C2*((((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))/(m_w + (1/4)*m_c) + (body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*((-(m_w + (1/4)*m_c)/body__p**2) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (0)))*math.exp(-C2*abs((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))/J_w
-    _A[0, 1] = -body__p*g*(C3*r_w*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))/J_w - C1*C2*r_w*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))*math.exp(-C2*abs((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))/J_w)*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))) + g*r_w*(m_w + (1/4)*m_c)*(C1*(1 - math.exp(-C2*abs((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))) - C3*abs((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))/J_w + g*r_w*wheel__p*(m_w + (1/4)*m_c)*(C3*r_w*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))/J_w - C1*C2*r_w*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))*math.exp(-C2*abs((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))/J_w)*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))/J_w
-    _A[0, 2] = u_v/L_a
-    _A[1, 0] = c_aero*body__p**2*_sign(body__p/(m_w + (1/4)*m_c))/(m_w + (1/4)*m_c)**3 + 2*body__p*c_aero*abs(body__p/(m_w + (1/4)*m_c))/(m_w + (1/4)*m_c)**2
-    _A[1, 1] = -mu_pad*n_faces*r_disc*wheel__p**3*((1/2)*abs(K_pad*pad__q) + (1/2)*K_pad*pad__q)/(J_w**4*(w_eps**2 + wheel__p**2/J_w**2)**(3/2)) + 2*mu_pad*n_faces*r_disc*wheel__p*((1/2)*abs(K_pad*pad__q) + (1/2)*K_pad*pad__q)/(J_w**2*math.sqrt(w_eps**2 + wheel__p**2/J_w**2))
-    _A[1, 2] = 2*R_s*l_a__p/L_a**2
-    _A[1, 4] = K_c*(-2*K_re*ret__q + 2*K_c*cable__q - 2*K_pad*pad__q/i_cam)/R_lm
-    _A[1, 5] = -K_re*(-2*K_re*ret__q + 2*K_c*cable__q - 2*K_pad*pad__q/i_cam)/R_lm
-    _A[1, 6] = -K_pad*(-2*K_re*ret__q + 2*K_c*cable__q - 2*K_pad*pad__q/i_cam)/(R_lm*i_cam) + mu_pad*n_faces*r_disc*wheel__p**2*((1/2)*K_pad + (1/2)*K_pad*_sign(K_pad*pad__q))/(J_w**2*math.sqrt(w_eps**2 + wheel__p**2/J_w**2))
-    return _A
+    body__f = body__p/(m_w + (1/4)*m_c)
+    _d0_body__f = 1/(m_w + (1/4)*m_c)
+    wheel__f = wheel__p/J_w
+    _d1_wheel__f = 1/J_w
+    slip = (body__f - r_w*wheel__f)*(((1/body__f) if (body__f > v_eps) else (1/v_eps)))
+    _d0_slip = _d0_body__f*((body__f - r_w*wheel__f)*(((-1/body__f**2) if (body__f > v_eps) else (0))) + ((1/body__f) if (body__f > v_eps) else (1/v_eps)))
+    _d1_slip = -_d1_wheel__f*r_w*(((1/body__f) if (body__f > v_eps) else (1/v_eps)))
+    mu = (C1*(1 - math.exp(-C2*abs(slip))) - C3*abs(slip))*_sign(slip)
+    _d0_mu = _d0_slip*(-C3*_sign(slip) + C1*C2*math.exp(-C2*abs(slip))*_sign(slip))*_sign(slip)
+    _d1_mu = _d1_slip*(-C3*_sign(slip) + C1*C2*math.exp(-C2*abs(slip))*_sign(slip))*_sign(slip)
+    F_x = g*mu*(m_w + (1/4)*m_c)
+    _d0_F_x = _d0_mu*g*(m_w + (1/4)*m_c)
+    _d1_F_x = _d1_mu*g*(m_w + (1/4)*m_c)
+    drag__e = body__f*c_aero*abs(body__f)
+    _d0_drag__e = _d0_body__f*(c_aero*abs(body__f) + body__f*c_aero*_sign(body__f))
+    tyre_wheel__e = F_x*r_w
+    _d0_tyre_wheel__e = _d0_F_x*r_w
+    _d1_tyre_wheel__e = _d1_F_x*r_w
+    pad__e = K_pad*pad__q
+    F_clamp = (1/2)*pad__e + (1/2)*abs(pad__e)
+    _d6_F_clamp = (1/2)*K_pad + (1/2)*K_pad*_sign(pad__e)
+    tau_b = F_clamp*mu_pad*n_faces*r_disc
+    _d6_tau_b = _d6_F_clamp*mu_pad*n_faces*r_disc
+    brake__e = tau_b*wheel__f/math.sqrt(w_eps**2 + wheel__f**2)
+    _d1_brake__e = _d1_wheel__f*(tau_b/math.sqrt(w_eps**2 + wheel__f**2) - tau_b*wheel__f**2/(w_eps**2 + wheel__f**2)**(3/2))
+    _d6_brake__e = _d6_tau_b*wheel__f/math.sqrt(w_eps**2 + wheel__f**2)
+    l_a__f = l_a__p/L_a
+    _d2_l_a__f = 1/L_a
+    r_s__e = R_s*l_a__f
+    _d2_r_s__e = R_s*_d2_l_a__f
+    cable__e = K_c*cable__q
+    ret__e = K_re*ret__q
+    cam__in__e = pad__e/i_cam
+    _d6_cam__in__e = K_pad/i_cam
+    b17__e = cable__e - cam__in__e - ret__e
+    r_lm__f = b17__e/R_lm
+    _d4_r_lm__f = K_c/R_lm
+    _d5_r_lm__f = -K_re/R_lm
+    _d6_r_lm__f = -_d6_cam__in__e/R_lm
+    _v = [
+        _d0_tyre_wheel__e*wheel__f - F_x*_d0_body__f - _d0_F_x*body__f, _d0_body__f*drag__e + _d0_drag__e*body__f, _d1_tyre_wheel__e*wheel__f + _d1_wheel__f*tyre_wheel__e - _d1_F_x*body__f, _d1_brake__e*wheel__f + _d1_wheel__f*brake__e, _d2_l_a__f*u_v, _d2_l_a__f*r_s__e + _d2_r_s__e*l_a__f, K_c*r_lm__f + _d4_r_lm__f*b17__e, _d5_r_lm__f*b17__e - K_re*r_lm__f,
+        _d6_brake__e*wheel__f + _d6_r_lm__f*b17__e - _d6_cam__in__e*r_lm__f,
+    ]
+    return numpy.array(_v, dtype=float)
+
+
+def audit_jac(t, x, u, p):
+    """∂(supplied, dissipated power)/∂x: dense array 2 × 8."""
+    _J = numpy.zeros(AUDIT_JAC_SHAPE)
+    _J[_AUDIT_JAC_ROWS, _AUDIT_JAC_COLS] = audit_jac_values(t, x, u, p)
+    return _J
 
 
 def audit_powers(t, x, u, p):
@@ -379,7 +462,7 @@ def audit_powers(t, x, u, p):
     m_w, m_c, g, J_w, r_w, c_aero, C1, C2, C3, _, _, _, R_s, L_a, _, _, _, _, K_c, R_lm, K_re, i_cam, K_pad, mu_pad, r_disc, n_faces, v_eps, w_eps, _ = p
     body__f = body__p/(m_w + (1/4)*m_c)
     wheel__f = wheel__p/J_w
-    slip = (body__f - r_w*wheel__f)*((1/body__f) if (body__f > v_eps) else (1/v_eps))
+    slip = (body__f - r_w*wheel__f)*(((1/body__f) if (body__f > v_eps) else (1/v_eps)))
     mu = (C1*(1 - math.exp(-C2*abs(slip))) - C3*abs(slip))*_sign(slip)
     F_x = g*mu*(m_w + (1/4)*m_c)
     drag__e = body__f*c_aero*abs(body__f)
@@ -411,7 +494,7 @@ def update_0(t, x, u, p):
     m_w, m_c, _, J_w, r_w, _, _, _, _, sigma_low, sigma_high, V_max, _, _, _, _, _, _, _, _, _, _, _, _, _, _, v_eps, _, _ = p
     body__f = body__p/(m_w + (1/4)*m_c)
     wheel__f = wheel__p/J_w
-    slip = (body__f - r_w*wheel__f)*((1/body__f) if (body__f > v_eps) else (1/v_eps))
+    slip = (body__f - r_w*wheel__f)*(((1/body__f) if (body__f > v_eps) else (1/v_eps)))
     return (((V_max) if (sigma_low > slip) else (((0) if (sigma_high < slip) else (u_v)))),)
 
 

@@ -8,6 +8,7 @@
 #
 #     dx/dt = rhs(t, x, u, p)      state derivatives
 #     jac(t, x, u, p)              ∂rhs/∂x (dense, n × n)
+#     jac_values(t, x, u, p)       ∂rhs/∂x, nonzero entries in the CSC pattern JAC_INDPTR, JAC_INDICES
 #     signals(t, X, U, p)          every effort and flow over a time grid (X: n × m)
 #
 # State vector x:
@@ -76,23 +77,34 @@ def rhs(t, x, u, p):
     return numpy.array([b2__f, b4__e, u_act, b6__f])
 
 
-def jac(t, x, u, p):
-    """Jacobian ∂(dx/dt)/∂x, derived symbolically."""
+JAC_SHAPE = (4, 4)
+JAC_INDPTR = (0, 2, 6, 9, 11)
+JAC_INDICES = (1, 2, 0, 1, 2, 3, 1, 2, 3, 1, 2)
+_JAC_ROWS = numpy.array(JAC_INDICES, dtype=numpy.intp)
+_JAC_COLS = numpy.repeat(numpy.arange(4), numpy.diff(JAC_INDPTR))
+
+
+def jac_values(t, x, u, p):
+    """∂(dx/dt)/∂x, derived symbolically: the nonzero entries in the CSC order of JAC_INDPTR, JAC_INDICES."""
     _, _, _, _ = x
     _, = u
     ms, mu, kt, g1, g2, g3, g4 = p
-    _J = numpy.zeros((4, 4))
-    _J[0, 1] = -1/mu
-    _J[1, 0] = g3 + kt
-    _J[1, 1] = -g4/mu
-    _J[1, 2] = g2/ms
-    _J[1, 3] = -g1
-    _J[2, 0] = -g3
-    _J[2, 1] = g4/mu
-    _J[2, 2] = -g2/ms
-    _J[2, 3] = g1
-    _J[3, 1] = 1/mu
-    _J[3, 2] = -1/ms
+    _d1_wheel__f = 1/mu
+    _d2_body__f = 1/ms
+    _d1_u_act = _d1_wheel__f*g4
+    _d2_u_act = -_d2_body__f*g2
+    _d0_b4__e = g3 + kt
+    _v = [
+        _d0_b4__e, -g3, -_d1_wheel__f, -_d1_u_act, _d1_u_act, _d1_wheel__f, -_d2_u_act, _d2_u_act,
+        -_d2_body__f, -g1, g1,
+    ]
+    return numpy.array(_v, dtype=float)
+
+
+def jac(t, x, u, p):
+    """∂(dx/dt)/∂x, derived symbolically: dense array 4 × 4."""
+    _J = numpy.zeros(JAC_SHAPE)
+    _J[_JAC_ROWS, _JAC_COLS] = jac_values(t, x, u, p)
     return _J
 
 
@@ -191,17 +203,37 @@ def powers(t, _X, _U, p):
     }
 
 
-def audit_jac(t, x, u, p):
-    """∂(supplied, dissipated power)/∂x: array (2, n)."""
+AUDIT_JAC_SHAPE = (2, 4)
+AUDIT_JAC_INDPTR = (0, 1, 2, 3, 4)
+AUDIT_JAC_INDICES = (0, 0, 0, 0)
+_AUDIT_JAC_ROWS = numpy.array(AUDIT_JAC_INDICES, dtype=numpy.intp)
+_AUDIT_JAC_COLS = numpy.repeat(numpy.arange(4), numpy.diff(AUDIT_JAC_INDPTR))
+
+
+def audit_jac_values(t, x, u, p):
+    """∂(supplied, dissipated power)/∂x: the nonzero entries in the CSC order of AUDIT_JAC_INDPTR, AUDIT_JAC_INDICES."""
     tyre__q, wheel__p, body__p, actuator__q = x
     v_road, = u
     ms, mu, kt, g1, g2, g3, g4 = p
-    _A = numpy.zeros((2, 4))
-    _A[0, 0] = kt*v_road - g3*(body__p/ms - wheel__p/mu)
-    _A[0, 1] = -(actuator__q*g1 - g3*tyre__q + g4*wheel__p/mu - body__p*g2/ms)/mu - g4*(wheel__p/mu - body__p/ms)/mu
-    _A[0, 2] = (actuator__q*g1 - g3*tyre__q + g4*wheel__p/mu - body__p*g2/ms)/ms + g2*(wheel__p/mu - body__p/ms)/ms
-    _A[0, 3] = g1*(body__p/ms - wheel__p/mu)
-    return _A
+    wheel__f = wheel__p/mu
+    _d1_wheel__f = 1/mu
+    body__f = body__p/ms
+    _d2_body__f = 1/ms
+    u_act = actuator__q*g1 + g4*wheel__f - body__f*g2 - g3*tyre__q
+    _d1_u_act = _d1_wheel__f*g4
+    _d2_u_act = -_d2_body__f*g2
+    b6__f = wheel__f - body__f
+    _v = [
+        b6__f*g3 + kt*v_road, -_d1_u_act*b6__f - _d1_wheel__f*u_act, _d2_body__f*u_act - _d2_u_act*b6__f, -b6__f*g1,
+    ]
+    return numpy.array(_v, dtype=float)
+
+
+def audit_jac(t, x, u, p):
+    """∂(supplied, dissipated power)/∂x: dense array 2 × 4."""
+    _J = numpy.zeros(AUDIT_JAC_SHAPE)
+    _J[_AUDIT_JAC_ROWS, _AUDIT_JAC_COLS] = audit_jac_values(t, x, u, p)
+    return _J
 
 
 def audit_powers(t, x, u, p):

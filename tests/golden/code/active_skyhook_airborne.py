@@ -8,6 +8,7 @@
 #
 #     dx/dt = rhs(t, x, u, p)      state derivatives
 #     jac(t, x, u, p)              ∂rhs/∂x (dense, n × n)
+#     jac_values(t, x, u, p)       ∂rhs/∂x, nonzero entries in the CSC pattern JAC_INDPTR, JAC_INDICES
 #     signals(t, X, U, p)          every effort and flow over a time grid (X: n × m)
 #
 # State vector x:
@@ -71,19 +72,33 @@ def rhs(t, x, u, p):
     return numpy.array([-b3__e, b3__f, b3__e])
 
 
-def jac(t, x, u, p):
-    """Jacobian ∂(dx/dt)/∂x, derived symbolically."""
+JAC_SHAPE = (3, 3)
+JAC_INDPTR = (0, 3, 5, 8)
+JAC_INDICES = (0, 1, 2, 0, 2, 0, 1, 2)
+_JAC_ROWS = numpy.array(JAC_INDICES, dtype=numpy.intp)
+_JAC_COLS = numpy.repeat(numpy.arange(3), numpy.diff(JAC_INDPTR))
+
+
+def jac_values(t, x, u, p):
+    """∂(dx/dt)/∂x, derived symbolically: the nonzero entries in the CSC order of JAC_INDPTR, JAC_INDICES."""
     _, _, _ = x
     ms, mu, alpha_s, alpha_d, alpha_sky = p
-    _J = numpy.zeros((3, 3))
-    _J[0, 0] = -alpha_d/mu
-    _J[0, 1] = -alpha_s
-    _J[0, 2] = alpha_d/ms + alpha_sky/ms
-    _J[1, 0] = 1/mu
-    _J[1, 2] = -1/ms
-    _J[2, 0] = alpha_d/mu
-    _J[2, 1] = alpha_s
-    _J[2, 2] = -alpha_d/ms - alpha_sky/ms
+    _d0_wheel__f = 1/mu
+    _d2_body__f = 1/ms
+    _d0_damper__e = _d0_wheel__f*alpha_d
+    _d2_damper__e = -_d2_body__f*alpha_d
+    _d2_actuator__e = _d2_body__f*alpha_sky
+    _d2_b3__e = _d2_damper__e - _d2_actuator__e
+    _v = [
+        -_d0_damper__e, _d0_wheel__f, _d0_damper__e, -alpha_s, alpha_s, -_d2_b3__e, -_d2_body__f, _d2_b3__e,
+    ]
+    return numpy.array(_v, dtype=float)
+
+
+def jac(t, x, u, p):
+    """∂(dx/dt)/∂x, derived symbolically: dense array 3 × 3."""
+    _J = numpy.zeros(JAC_SHAPE)
+    _J[_JAC_ROWS, _JAC_COLS] = jac_values(t, x, u, p)
     return _J
 
 
@@ -175,16 +190,38 @@ def powers(t, _X, _U, p):
     }
 
 
-def audit_jac(t, x, u, p):
-    """∂(supplied, dissipated power)/∂x: array (2, n)."""
+AUDIT_JAC_SHAPE = (2, 3)
+AUDIT_JAC_INDPTR = (0, 2, 2, 4)
+AUDIT_JAC_INDICES = (0, 1, 0, 1)
+_AUDIT_JAC_ROWS = numpy.array(AUDIT_JAC_INDICES, dtype=numpy.intp)
+_AUDIT_JAC_COLS = numpy.repeat(numpy.arange(3), numpy.diff(AUDIT_JAC_INDPTR))
+
+
+def audit_jac_values(t, x, u, p):
+    """∂(supplied, dissipated power)/∂x: the nonzero entries in the CSC order of AUDIT_JAC_INDPTR, AUDIT_JAC_INDICES."""
     wheel__p, _, body__p = x
     ms, mu, _, alpha_d, alpha_sky = p
-    _A = numpy.zeros((2, 3))
-    _A[0, 0] = alpha_sky*body__p/(ms*mu)
-    _A[0, 2] = alpha_sky*(wheel__p/mu - body__p/ms)/ms - alpha_sky*body__p/ms**2
-    _A[1, 0] = alpha_d*(-2*body__p/ms + 2*wheel__p/mu)/mu
-    _A[1, 2] = -alpha_d*(-2*body__p/ms + 2*wheel__p/mu)/ms
-    return _A
+    wheel__f = wheel__p/mu
+    _d0_wheel__f = 1/mu
+    body__f = body__p/ms
+    _d2_body__f = 1/ms
+    b3__f = wheel__f - body__f
+    damper__e = alpha_d*b3__f
+    _d0_damper__e = _d0_wheel__f*alpha_d
+    _d2_damper__e = -_d2_body__f*alpha_d
+    actuator__e = alpha_sky*body__f
+    _d2_actuator__e = _d2_body__f*alpha_sky
+    _v = [
+        _d0_wheel__f*actuator__e, _d0_damper__e*b3__f + _d0_wheel__f*damper__e, _d2_actuator__e*b3__f - _d2_body__f*actuator__e, _d2_damper__e*b3__f - _d2_body__f*damper__e,
+    ]
+    return numpy.array(_v, dtype=float)
+
+
+def audit_jac(t, x, u, p):
+    """∂(supplied, dissipated power)/∂x: dense array 2 × 3."""
+    _J = numpy.zeros(AUDIT_JAC_SHAPE)
+    _J[_AUDIT_JAC_ROWS, _AUDIT_JAC_COLS] = audit_jac_values(t, x, u, p)
+    return _J
 
 
 def audit_powers(t, x, u, p):

@@ -8,6 +8,7 @@
 #
 #     dx/dt = rhs(t, x, u, p)      state derivatives
 #     jac(t, x, u, p)              ∂rhs/∂x (dense, n × n)
+#     jac_values(t, x, u, p)       ∂rhs/∂x, nonzero entries in the CSC pattern JAC_INDPTR, JAC_INDICES
 #     signals(t, X, U, p)          every effort and flow over a time grid (X: n × m)
 #
 # State vector x:
@@ -61,19 +62,38 @@ def rhs(t, x, u, p):
     v_s, = u
     R1_val, R2_val, R3_val, L_val = p
     L__f = L__p/L_val
-    b3__e = R2_val*(v_s - L__f*R1_val)/(R1_val + R2_val)
+    b3__e = -R2_val*(-v_s + L__f*R1_val)/(R1_val + R2_val)
     R3__e = L__f*R3_val
     b7__e = b3__e - R3__e
     return numpy.array([b7__e])
 
 
-def jac(t, x, u, p):
-    """Jacobian ∂(dx/dt)/∂x, derived symbolically."""
+JAC_SHAPE = (1, 1)
+JAC_INDPTR = (0, 1)
+JAC_INDICES = (0,)
+_JAC_ROWS = numpy.array(JAC_INDICES, dtype=numpy.intp)
+_JAC_COLS = numpy.repeat(numpy.arange(1), numpy.diff(JAC_INDPTR))
+
+
+def jac_values(t, x, u, p):
+    """∂(dx/dt)/∂x, derived symbolically: the nonzero entries in the CSC order of JAC_INDPTR, JAC_INDICES."""
     _, = x
     _, = u
     R1_val, R2_val, R3_val, L_val = p
-    _J = numpy.zeros((1, 1))
-    _J[0, 0] = -R3_val/L_val - R1_val*R2_val/(L_val*(R1_val + R2_val))
+    _d0_L__f = 1/L_val
+    _d0_b3__e = -R1_val*R2_val*_d0_L__f/(R1_val + R2_val)
+    _d0_R3__e = R3_val*_d0_L__f
+    _d0_b7__e = _d0_b3__e - _d0_R3__e
+    _v = [
+        _d0_b7__e,
+    ]
+    return numpy.array(_v, dtype=float)
+
+
+def jac(t, x, u, p):
+    """∂(dx/dt)/∂x, derived symbolically: dense array 1 × 1."""
+    _J = numpy.zeros(JAC_SHAPE)
+    _J[_JAC_ROWS, _JAC_COLS] = jac_values(t, x, u, p)
     return _J
 
 
@@ -91,15 +111,15 @@ def signals(t, _X, _U, p):
     _full = numpy.ones_like(t)
     L__f = L__p/L_val
     b2__f = (v_s + L__f*R2_val)/(R1_val + R2_val)
-    b3__e = R2_val*(v_s - L__f*R1_val)/(R1_val + R2_val)
+    b3__e = -R2_val*(-v_s + L__f*R1_val)/(R1_val + R2_val)
     R1__e = R1_val*(v_s + L__f*R2_val)/(R1_val + R2_val)
     b2__e = R1_val*(v_s + L__f*R2_val)/(R1_val + R2_val)
     R1__f = (v_s + L__f*R2_val)/(R1_val + R2_val)
-    b4__e = R2_val*(v_s - L__f*R1_val)/(R1_val + R2_val)
+    b4__e = -R2_val*(-v_s + L__f*R1_val)/(R1_val + R2_val)
     b3__f = (v_s + L__f*R2_val)/(R1_val + R2_val)
-    R2__f = (v_s - L__f*R1_val)/(R1_val + R2_val)
-    R2__e = R2_val*(v_s - L__f*R1_val)/(R1_val + R2_val)
-    b4__f = (v_s - L__f*R1_val)/(R1_val + R2_val)
+    R2__f = -(-v_s + L__f*R1_val)/(R1_val + R2_val)
+    R2__e = -R2_val*(-v_s + L__f*R1_val)/(R1_val + R2_val)
+    b4__f = -(-v_s + L__f*R1_val)/(R1_val + R2_val)
     R3__e = L__f*R3_val
     b7__e = b3__e - R3__e
     _out = {}
@@ -160,8 +180,8 @@ def powers(t, _X, _U, p):
     R1__e = R1_val*(v_s + L__f*R2_val)/(R1_val + R2_val)
     R1__f = (v_s + L__f*R2_val)/(R1_val + R2_val)
     b3__f = (v_s + L__f*R2_val)/(R1_val + R2_val)
-    R2__f = (v_s - L__f*R1_val)/(R1_val + R2_val)
-    R2__e = R2_val*(v_s - L__f*R1_val)/(R1_val + R2_val)
+    R2__f = -(-v_s + L__f*R1_val)/(R1_val + R2_val)
+    R2__e = -R2_val*(-v_s + L__f*R1_val)/(R1_val + R2_val)
     R3__e = L__f*R3_val
     return {
         'source': _full * (b3__f*v_s),
@@ -171,15 +191,41 @@ def powers(t, _X, _U, p):
     }
 
 
-def audit_jac(t, x, u, p):
-    """∂(supplied, dissipated power)/∂x: array (2, n)."""
+AUDIT_JAC_SHAPE = (2, 1)
+AUDIT_JAC_INDPTR = (0, 2)
+AUDIT_JAC_INDICES = (0, 1)
+_AUDIT_JAC_ROWS = numpy.array(AUDIT_JAC_INDICES, dtype=numpy.intp)
+_AUDIT_JAC_COLS = numpy.repeat(numpy.arange(1), numpy.diff(AUDIT_JAC_INDPTR))
+
+
+def audit_jac_values(t, x, u, p):
+    """∂(supplied, dissipated power)/∂x: the nonzero entries in the CSC order of AUDIT_JAC_INDPTR, AUDIT_JAC_INDICES."""
     L__p, = x
     v_s, = u
     R1_val, R2_val, R3_val, L_val = p
-    _A = numpy.zeros((2, 1))
-    _A[0, 0] = R2_val*v_s/(L_val*(R1_val + R2_val))
-    _A[1, 0] = 2*L__p*R3_val/L_val**2 + R1_val*R2_val*(2*v_s + 2*L__p*R2_val/L_val)/(L_val*(R1_val + R2_val)**2) - R1_val*R2_val*(2*v_s - 2*L__p*R1_val/L_val)/(L_val*(R1_val + R2_val)**2)
-    return _A
+    L__f = L__p/L_val
+    _d0_L__f = 1/L_val
+    _d0_b3__e = -R1_val*R2_val*_d0_L__f/(R1_val + R2_val)
+    R1__e = R1_val*(v_s + L__f*R2_val)/(R1_val + R2_val)
+    _d0_R1__e = R1_val*R2_val*_d0_L__f/(R1_val + R2_val)
+    R1__f = (v_s + L__f*R2_val)/(R1_val + R2_val)
+    _d0_R1__f = R2_val*_d0_L__f/(R1_val + R2_val)
+    R2__f = -(-v_s + L__f*R1_val)/(R1_val + R2_val)
+    _d0_R2__f = -R1_val*_d0_L__f/(R1_val + R2_val)
+    R2__e = -R2_val*(-v_s + L__f*R1_val)/(R1_val + R2_val)
+    R3__e = L__f*R3_val
+    _d0_R3__e = R3_val*_d0_L__f
+    _v = [
+        _d0_R1__f*v_s, L__f*_d0_R3__e + R1__e*_d0_R1__f + R1__f*_d0_R1__e + R2__e*_d0_R2__f + R2__f*_d0_b3__e + R3__e*_d0_L__f,
+    ]
+    return numpy.array(_v, dtype=float)
+
+
+def audit_jac(t, x, u, p):
+    """∂(supplied, dissipated power)/∂x: dense array 2 × 1."""
+    _J = numpy.zeros(AUDIT_JAC_SHAPE)
+    _J[_AUDIT_JAC_ROWS, _AUDIT_JAC_COLS] = audit_jac_values(t, x, u, p)
+    return _J
 
 
 def audit_powers(t, x, u, p):
@@ -191,8 +237,8 @@ def audit_powers(t, x, u, p):
     R1__e = R1_val*(v_s + L__f*R2_val)/(R1_val + R2_val)
     R1__f = (v_s + L__f*R2_val)/(R1_val + R2_val)
     b3__f = (v_s + L__f*R2_val)/(R1_val + R2_val)
-    R2__f = (v_s - L__f*R1_val)/(R1_val + R2_val)
-    R2__e = R2_val*(v_s - L__f*R1_val)/(R1_val + R2_val)
+    R2__f = -(-v_s + L__f*R1_val)/(R1_val + R2_val)
+    R2__e = -R2_val*(-v_s + L__f*R1_val)/(R1_val + R2_val)
     R3__e = L__f*R3_val
     return (b3__f*v_s, L__f*R3__e + R1__e*R1__f + R2__e*R2__f)
 

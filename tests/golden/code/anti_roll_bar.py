@@ -8,6 +8,7 @@
 #
 #     dx/dt = rhs(t, x, u, p)      state derivatives
 #     jac(t, x, u, p)              ∂rhs/∂x (dense, n × n)
+#     jac_values(t, x, u, p)       ∂rhs/∂x, nonzero entries in the CSC pattern JAC_INDPTR, JAC_INDICES
 #     signals(t, X, U, p)          every effort and flow over a time grid (X: n × m)
 #
 # State vector x:
@@ -96,12 +97,12 @@ def rhs(t, x, u, p):
     wheel_R__f = wheel_R__p/mu_side
     b13__f = v_road_R - wheel_R__f
     spring_R__e = k_s*spring_R__q
-    lever_R__in__f = -1/2*body_roll__f*track
+    lever_R__in__f = -(1/2)*body_roll__f*track
     b17__f = wheel_R__f - body__f - lever_R__in__f
     damper_R__e = b17__f*c_s
     b17__e = damper_R__e + spring_R__e - bar_lever__in__e
     b15__e = tyre_R__e - b17__e
-    lever_R__out__e = -1/2*b17__e*track
+    lever_R__out__e = -(1/2)*b17__e*track
     b23__e = b17__e + b6__e
     lateral_load__e = a_y*d_rc*ms
     gravity_roll__e = body_roll__q*d_rc*g*ms
@@ -111,48 +112,61 @@ def rhs(t, x, u, p):
     return numpy.array([b2__f, b4__e, b6__f, b13__f, b15__e, b17__f, b23__e, b24__e, bar_lever__out__f, body_roll__f])
 
 
-def jac(t, x, u, p):
-    """Jacobian ∂(dx/dt)/∂x, derived symbolically."""
+JAC_SHAPE = (10, 10)
+JAC_INDPTR = (0, 1, 7, 10, 11, 17, 20, 26, 34, 37, 38)
+JAC_INDICES = (1, 0, 1, 2, 6, 7, 8, 1, 6, 7, 4, 3, 4, 5, 6, 7, 8, 4, 6, 7, 1, 2, 4, 5, 6, 7, 1, 2, 4, 5, 6, 7, 8, 9, 1, 4, 7, 7)
+_JAC_ROWS = numpy.array(JAC_INDICES, dtype=numpy.intp)
+_JAC_COLS = numpy.repeat(numpy.arange(10), numpy.diff(JAC_INDPTR))
+
+
+def jac_values(t, x, u, p):
+    """∂(dx/dt)/∂x, derived symbolically: the nonzero entries in the CSC order of JAC_INDPTR, JAC_INDICES."""
     _, _, _, _, _, _, _, _, _, _ = x
     _, _, _ = u
     ms, d_rc, track, mu_side, Ixx, k_s, c_s, k_t, k_bar, d_arm, g = p
-    _J = numpy.zeros((10, 10))
-    _J[0, 1] = -1/mu_side
-    _J[1, 0] = k_t
-    _J[1, 1] = -c_s/mu_side
-    _J[1, 2] = -k_s
-    _J[1, 6] = c_s/ms
-    _J[1, 7] = (1/2)*c_s*track/(Ixx + ms*d_rc**2)
-    _J[1, 8] = -k_bar/d_arm
-    _J[2, 1] = 1/mu_side
-    _J[2, 6] = -1/ms
-    _J[2, 7] = -1/2*track/(Ixx + ms*d_rc**2)
-    _J[3, 4] = -1/mu_side
-    _J[4, 3] = k_t
-    _J[4, 4] = -c_s/mu_side
-    _J[4, 5] = -k_s
-    _J[4, 6] = c_s/ms
-    _J[4, 7] = -1/2*c_s*track/(Ixx + ms*d_rc**2)
-    _J[4, 8] = k_bar/d_arm
-    _J[5, 4] = 1/mu_side
-    _J[5, 6] = -1/ms
-    _J[5, 7] = (1/2)*track/(Ixx + ms*d_rc**2)
-    _J[6, 1] = c_s/mu_side
-    _J[6, 2] = k_s
-    _J[6, 4] = c_s/mu_side
-    _J[6, 5] = k_s
-    _J[6, 6] = -2*c_s/ms
-    _J[7, 1] = (1/2)*c_s*track/mu_side
-    _J[7, 2] = (1/2)*k_s*track
-    _J[7, 4] = -1/2*c_s*track/mu_side
-    _J[7, 5] = -1/2*k_s*track
-    _J[7, 7] = -1/2*c_s*track**2/(Ixx + ms*d_rc**2)
-    _J[7, 8] = k_bar*track/d_arm
-    _J[7, 9] = d_rc*g*ms
-    _J[8, 1] = 1/(d_arm*mu_side)
-    _J[8, 4] = -1/(d_arm*mu_side)
-    _J[8, 7] = -track/(d_arm*(Ixx + ms*d_rc**2))
-    _J[9, 7] = 1/(Ixx + ms*d_rc**2)
+    _d1_wheel_L__f = 1/mu_side
+    _d7_body_roll__f = 1/(Ixx + ms*d_rc**2)
+    _d7_lever_L__in__f = (1/2)*_d7_body_roll__f*track
+    _d6_body__f = 1/ms
+    _d1_damper_L__e = _d1_wheel_L__f*c_s
+    _d6_damper_L__e = -_d6_body__f*c_s
+    _d7_damper_L__e = -_d7_lever_L__in__f*c_s
+    _d8_bar_lever__in__e = k_bar/d_arm
+    _d1_lever_L__out__e = (1/2)*_d1_damper_L__e*track
+    _d2_lever_L__out__e = (1/2)*k_s*track
+    _d6_lever_L__out__e = (1/2)*_d6_damper_L__e*track
+    _d7_lever_L__out__e = (1/2)*_d7_damper_L__e*track
+    _d8_lever_L__out__e = (1/2)*_d8_bar_lever__in__e*track
+    _d7_lever_R__in__f = -(1/2)*_d7_body_roll__f*track
+    _d7_damper_R__e = -_d7_lever_R__in__f*c_s
+    _d4_lever_R__out__e = -(1/2)*_d1_damper_L__e*track
+    _d5_lever_R__out__e = -(1/2)*k_s*track
+    _d6_lever_R__out__e = -(1/2)*_d6_damper_L__e*track
+    _d7_lever_R__out__e = -(1/2)*_d7_damper_R__e*track
+    _d6_b23__e = 2*_d6_damper_L__e
+    _d7_b23__e = _d7_damper_L__e + _d7_damper_R__e
+    _d9_gravity_roll__e = d_rc*g*ms
+    _d6_b24__e = _d6_lever_L__out__e + _d6_lever_R__out__e
+    _d7_b24__e = _d7_lever_L__out__e + _d7_lever_R__out__e
+    _d8_b24__e = 2*_d8_lever_L__out__e
+    _d7_b29__f = _d7_lever_R__in__f - _d7_lever_L__in__f
+    _d1_bar_lever__out__f = _d1_wheel_L__f/d_arm
+    _d4_bar_lever__out__f = -_d1_wheel_L__f/d_arm
+    _d7_bar_lever__out__f = _d7_b29__f/d_arm
+    _v = [
+        k_t, -_d1_wheel_L__f, -_d1_damper_L__e, _d1_wheel_L__f, _d1_damper_L__e, _d1_lever_L__out__e, _d1_bar_lever__out__f, -k_s,
+        k_s, _d2_lever_L__out__e, k_t, -_d1_wheel_L__f, -_d1_damper_L__e, _d1_wheel_L__f, _d1_damper_L__e, _d4_lever_R__out__e,
+        _d4_bar_lever__out__f, -k_s, k_s, _d5_lever_R__out__e, -_d6_damper_L__e, -_d6_body__f, -_d6_damper_L__e, -_d6_body__f,
+        _d6_b23__e, _d6_b24__e, -_d7_damper_L__e, -_d7_lever_L__in__f, -_d7_damper_R__e, -_d7_lever_R__in__f, _d7_b23__e, _d7_b24__e,
+        _d7_bar_lever__out__f, _d7_body_roll__f, -_d8_bar_lever__in__e, _d8_bar_lever__in__e, _d8_b24__e, _d9_gravity_roll__e,
+    ]
+    return numpy.array(_v, dtype=float)
+
+
+def jac(t, x, u, p):
+    """∂(dx/dt)/∂x, derived symbolically: dense array 10 × 10."""
+    _J = numpy.zeros(JAC_SHAPE)
+    _J[_JAC_ROWS, _JAC_COLS] = jac_values(t, x, u, p)
     return _J
 
 
@@ -186,12 +200,12 @@ def signals(t, _X, _U, p):
     wheel_R__f = wheel_R__p/mu_side
     b13__f = v_road_R - wheel_R__f
     spring_R__e = k_s*spring_R__q
-    lever_R__in__f = -1/2*body_roll__f*track
+    lever_R__in__f = -(1/2)*body_roll__f*track
     b17__f = wheel_R__f - body__f - lever_R__in__f
     damper_R__e = b17__f*c_s
     b17__e = damper_R__e + spring_R__e - bar_lever__in__e
     b15__e = tyre_R__e - b17__e
-    lever_R__out__e = -1/2*b17__e*track
+    lever_R__out__e = -(1/2)*b17__e*track
     b23__e = b17__e + b6__e
     lateral_load__e = a_y*d_rc*ms
     gravity_roll__e = body_roll__q*d_rc*g*ms
@@ -347,7 +361,7 @@ def powers(t, _X, _U, p):
     damper_L__e = b6__f*c_s
     tyre_R__e = k_t*tyre_R__q
     wheel_R__f = wheel_R__p/mu_side
-    lever_R__in__f = -1/2*body_roll__f*track
+    lever_R__in__f = -(1/2)*body_roll__f*track
     b17__f = wheel_R__f - body__f - lever_R__in__f
     damper_R__e = b17__f*c_s
     lateral_load__e = a_y*d_rc*ms
@@ -362,21 +376,51 @@ def powers(t, _X, _U, p):
     }
 
 
-def audit_jac(t, x, u, p):
-    """∂(supplied, dissipated power)/∂x: array (2, n)."""
+AUDIT_JAC_SHAPE = (2, 10)
+AUDIT_JAC_INDPTR = (0, 1, 2, 2, 3, 4, 4, 5, 7, 7, 8)
+AUDIT_JAC_INDICES = (0, 1, 0, 1, 1, 0, 1, 0)
+_AUDIT_JAC_ROWS = numpy.array(AUDIT_JAC_INDICES, dtype=numpy.intp)
+_AUDIT_JAC_COLS = numpy.repeat(numpy.arange(10), numpy.diff(AUDIT_JAC_INDPTR))
+
+
+def audit_jac_values(t, x, u, p):
+    """∂(supplied, dissipated power)/∂x: the nonzero entries in the CSC order of AUDIT_JAC_INDPTR, AUDIT_JAC_INDICES."""
     _, wheel_L__p, _, _, wheel_R__p, _, body__p, body_roll__p, _, body_roll__q = x
     a_y, v_road_L, v_road_R = u
     ms, d_rc, track, mu_side, Ixx, _, c_s, k_t, _, _, g = p
-    _A = numpy.zeros((2, 10))
-    _A[0, 0] = k_t*v_road_L
-    _A[0, 3] = k_t*v_road_R
-    _A[0, 7] = a_y*d_rc*ms/(Ixx + ms*d_rc**2) + body_roll__q*d_rc*g*ms/(Ixx + ms*d_rc**2)
-    _A[0, 9] = body_roll__p*d_rc*g*ms/(Ixx + ms*d_rc**2)
-    _A[1, 1] = c_s*(-2*body__p/ms + 2*wheel_L__p/mu_side - body_roll__p*track/(Ixx + ms*d_rc**2))/mu_side
-    _A[1, 4] = c_s*(-2*body__p/ms + 2*wheel_R__p/mu_side + body_roll__p*track/(Ixx + ms*d_rc**2))/mu_side
-    _A[1, 6] = -c_s*(-2*body__p/ms + 2*wheel_L__p/mu_side - body_roll__p*track/(Ixx + ms*d_rc**2))/ms - c_s*(-2*body__p/ms + 2*wheel_R__p/mu_side + body_roll__p*track/(Ixx + ms*d_rc**2))/ms
-    _A[1, 7] = (1/2)*c_s*track*(-2*body__p/ms + 2*wheel_R__p/mu_side + body_roll__p*track/(Ixx + ms*d_rc**2))/(Ixx + ms*d_rc**2) - 1/2*c_s*track*(-2*body__p/ms + 2*wheel_L__p/mu_side - body_roll__p*track/(Ixx + ms*d_rc**2))/(Ixx + ms*d_rc**2)
-    return _A
+    wheel_L__f = wheel_L__p/mu_side
+    _d1_wheel_L__f = 1/mu_side
+    body_roll__f = body_roll__p/(Ixx + ms*d_rc**2)
+    _d7_body_roll__f = 1/(Ixx + ms*d_rc**2)
+    lever_L__in__f = (1/2)*body_roll__f*track
+    _d7_lever_L__in__f = (1/2)*_d7_body_roll__f*track
+    body__f = body__p/ms
+    _d6_body__f = 1/ms
+    b6__f = wheel_L__f - body__f - lever_L__in__f
+    damper_L__e = b6__f*c_s
+    _d1_damper_L__e = _d1_wheel_L__f*c_s
+    _d6_damper_L__e = -_d6_body__f*c_s
+    _d7_damper_L__e = -_d7_lever_L__in__f*c_s
+    wheel_R__f = wheel_R__p/mu_side
+    lever_R__in__f = -(1/2)*body_roll__f*track
+    _d7_lever_R__in__f = -(1/2)*_d7_body_roll__f*track
+    b17__f = wheel_R__f - body__f - lever_R__in__f
+    damper_R__e = b17__f*c_s
+    _d7_damper_R__e = -_d7_lever_R__in__f*c_s
+    lateral_load__e = a_y*d_rc*ms
+    gravity_roll__e = body_roll__q*d_rc*g*ms
+    _d9_gravity_roll__e = d_rc*g*ms
+    _v = [
+        k_t*v_road_L, _d1_damper_L__e*b6__f + _d1_wheel_L__f*damper_L__e, k_t*v_road_R, _d1_damper_L__e*b17__f + _d1_wheel_L__f*damper_R__e, _d6_damper_L__e*b17__f + _d6_damper_L__e*b6__f - _d6_body__f*damper_L__e - _d6_body__f*damper_R__e, _d7_body_roll__f*gravity_roll__e + _d7_body_roll__f*lateral_load__e, _d7_damper_L__e*b6__f + _d7_damper_R__e*b17__f - _d7_lever_L__in__f*damper_L__e - _d7_lever_R__in__f*damper_R__e, _d9_gravity_roll__e*body_roll__f,
+    ]
+    return numpy.array(_v, dtype=float)
+
+
+def audit_jac(t, x, u, p):
+    """∂(supplied, dissipated power)/∂x: dense array 2 × 10."""
+    _J = numpy.zeros(AUDIT_JAC_SHAPE)
+    _J[_AUDIT_JAC_ROWS, _AUDIT_JAC_COLS] = audit_jac_values(t, x, u, p)
+    return _J
 
 
 def audit_powers(t, x, u, p):
@@ -393,7 +437,7 @@ def audit_powers(t, x, u, p):
     damper_L__e = b6__f*c_s
     tyre_R__e = k_t*tyre_R__q
     wheel_R__f = wheel_R__p/mu_side
-    lever_R__in__f = -1/2*body_roll__f*track
+    lever_R__in__f = -(1/2)*body_roll__f*track
     b17__f = wheel_R__f - body__f - lever_R__in__f
     damper_R__e = b17__f*c_s
     lateral_load__e = a_y*d_rc*ms

@@ -8,6 +8,7 @@
 #
 #     dx/dt = rhs(t, x, u, p)      state derivatives
 #     jac(t, x, u, p)              ∂rhs/∂x (dense, n × n)
+#     jac_values(t, x, u, p)       ∂rhs/∂x, nonzero entries in the CSC pattern JAC_INDPTR, JAC_INDICES
 #     signals(t, X, U, p)          every effort and flow over a time grid (X: n × m)
 #
 # State vector x:
@@ -70,16 +71,35 @@ def rhs(t, x, u, p):
     return numpy.array([-clutch__e, clutch__e])
 
 
-def jac(t, x, u, p):
-    """Jacobian ∂(dx/dt)/∂x, derived symbolically."""
+JAC_SHAPE = (2, 2)
+JAC_INDPTR = (0, 2, 4)
+JAC_INDICES = (0, 1, 0, 1)
+_JAC_ROWS = numpy.array(JAC_INDICES, dtype=numpy.intp)
+_JAC_COLS = numpy.repeat(numpy.arange(2), numpy.diff(JAC_INDPTR))
+
+
+def jac_values(t, x, u, p):
+    """∂(dx/dt)/∂x, derived symbolically: the nonzero entries in the CSC order of JAC_INDPTR, JAC_INDICES."""
     flywheel__p, load__p = x
     N_clamp, = u
     J_fly, J_load, R_o, R_i, mu_k, sigma_0 = p
-    _J = numpy.zeros((2, 2))
-    _J[0, 0] = -2/3*N_clamp*mu_k*(1 - math.tanh(J_fly*(flywheel__p/J_fly - load__p/J_load)/(flywheel__p*sigma_0))**2)*(R_o**3 - R_i**3)*(1/(flywheel__p*sigma_0) - J_fly*(flywheel__p/J_fly - load__p/J_load)/(flywheel__p**2*sigma_0))/(R_o**2 - R_i**2)
-    _J[0, 1] = (2/3)*J_fly*N_clamp*mu_k*(1 - math.tanh(J_fly*(flywheel__p/J_fly - load__p/J_load)/(flywheel__p*sigma_0))**2)*(R_o**3 - R_i**3)/(J_load*flywheel__p*sigma_0*(R_o**2 - R_i**2))
-    _J[1, 0] = (2/3)*N_clamp*mu_k*(1 - math.tanh(J_fly*(flywheel__p/J_fly - load__p/J_load)/(flywheel__p*sigma_0))**2)*(R_o**3 - R_i**3)*(1/(flywheel__p*sigma_0) - J_fly*(flywheel__p/J_fly - load__p/J_load)/(flywheel__p**2*sigma_0))/(R_o**2 - R_i**2)
-    _J[1, 1] = -2/3*J_fly*N_clamp*mu_k*(1 - math.tanh(J_fly*(flywheel__p/J_fly - load__p/J_load)/(flywheel__p*sigma_0))**2)*(R_o**3 - R_i**3)/(J_load*flywheel__p*sigma_0*(R_o**2 - R_i**2))
+    flywheel__f = flywheel__p/J_fly
+    _d0_flywheel__f = 1/J_fly
+    load__f = load__p/J_load
+    _d1_load__f = 1/J_load
+    b3__f = flywheel__f - load__f
+    _d0_clutch__e = (2/3)*N_clamp*_d0_flywheel__f*mu_k*(1 - math.tanh(b3__f/(flywheel__f*sigma_0))**2)*(R_o**3 - R_i**3)/(flywheel__f*sigma_0*(R_o**2 - R_i**2)) - (2/3)*N_clamp*_d0_flywheel__f*b3__f*mu_k*(1 - math.tanh(b3__f/(flywheel__f*sigma_0))**2)*(R_o**3 - R_i**3)/(flywheel__f**2*sigma_0*(R_o**2 - R_i**2))
+    _d1_clutch__e = -(2/3)*N_clamp*_d1_load__f*mu_k*(1 - math.tanh(b3__f/(flywheel__f*sigma_0))**2)*(R_o**3 - R_i**3)/(flywheel__f*sigma_0*(R_o**2 - R_i**2))
+    _v = [
+        -_d0_clutch__e, _d0_clutch__e, -_d1_clutch__e, _d1_clutch__e,
+    ]
+    return numpy.array(_v, dtype=float)
+
+
+def jac(t, x, u, p):
+    """∂(dx/dt)/∂x, derived symbolically: dense array 2 × 2."""
+    _J = numpy.zeros(JAC_SHAPE)
+    _J[_JAC_ROWS, _JAC_COLS] = jac_values(t, x, u, p)
     return _J
 
 
@@ -155,15 +175,37 @@ def powers(t, _X, _U, p):
     }
 
 
-def audit_jac(t, x, u, p):
-    """∂(supplied, dissipated power)/∂x: array (2, n)."""
+AUDIT_JAC_SHAPE = (2, 2)
+AUDIT_JAC_INDPTR = (0, 1, 2)
+AUDIT_JAC_INDICES = (1, 1)
+_AUDIT_JAC_ROWS = numpy.array(AUDIT_JAC_INDICES, dtype=numpy.intp)
+_AUDIT_JAC_COLS = numpy.repeat(numpy.arange(2), numpy.diff(AUDIT_JAC_INDPTR))
+
+
+def audit_jac_values(t, x, u, p):
+    """∂(supplied, dissipated power)/∂x: the nonzero entries in the CSC order of AUDIT_JAC_INDPTR, AUDIT_JAC_INDICES."""
     flywheel__p, load__p = x
     N_clamp, = u
     J_fly, J_load, R_o, R_i, mu_k, sigma_0 = p
-    _A = numpy.zeros((2, 2))
-    _A[1, 0] = (2/3)*N_clamp*mu_k*(R_o**3 - R_i**3)*math.tanh(J_fly*(flywheel__p/J_fly - load__p/J_load)/(flywheel__p*sigma_0))/(J_fly*(R_o**2 - R_i**2)) + (2/3)*N_clamp*mu_k*(1 - math.tanh(J_fly*(flywheel__p/J_fly - load__p/J_load)/(flywheel__p*sigma_0))**2)*(R_o**3 - R_i**3)*(flywheel__p/J_fly - load__p/J_load)*(1/(flywheel__p*sigma_0) - J_fly*(flywheel__p/J_fly - load__p/J_load)/(flywheel__p**2*sigma_0))/(R_o**2 - R_i**2)
-    _A[1, 1] = -2/3*N_clamp*mu_k*(R_o**3 - R_i**3)*math.tanh(J_fly*(flywheel__p/J_fly - load__p/J_load)/(flywheel__p*sigma_0))/(J_load*(R_o**2 - R_i**2)) - 2/3*J_fly*N_clamp*mu_k*(1 - math.tanh(J_fly*(flywheel__p/J_fly - load__p/J_load)/(flywheel__p*sigma_0))**2)*(R_o**3 - R_i**3)*(flywheel__p/J_fly - load__p/J_load)/(J_load*flywheel__p*sigma_0*(R_o**2 - R_i**2))
-    return _A
+    flywheel__f = flywheel__p/J_fly
+    _d0_flywheel__f = 1/J_fly
+    load__f = load__p/J_load
+    _d1_load__f = 1/J_load
+    b3__f = flywheel__f - load__f
+    clutch__e = (2/3)*N_clamp*mu_k*(R_o**3 - R_i**3)*math.tanh(b3__f/(flywheel__f*sigma_0))/(R_o**2 - R_i**2)
+    _d0_clutch__e = (2/3)*N_clamp*_d0_flywheel__f*mu_k*(1 - math.tanh(b3__f/(flywheel__f*sigma_0))**2)*(R_o**3 - R_i**3)/(flywheel__f*sigma_0*(R_o**2 - R_i**2)) - (2/3)*N_clamp*_d0_flywheel__f*b3__f*mu_k*(1 - math.tanh(b3__f/(flywheel__f*sigma_0))**2)*(R_o**3 - R_i**3)/(flywheel__f**2*sigma_0*(R_o**2 - R_i**2))
+    _d1_clutch__e = -(2/3)*N_clamp*_d1_load__f*mu_k*(1 - math.tanh(b3__f/(flywheel__f*sigma_0))**2)*(R_o**3 - R_i**3)/(flywheel__f*sigma_0*(R_o**2 - R_i**2))
+    _v = [
+        _d0_clutch__e*b3__f + _d0_flywheel__f*clutch__e, _d1_clutch__e*b3__f - _d1_load__f*clutch__e,
+    ]
+    return numpy.array(_v, dtype=float)
+
+
+def audit_jac(t, x, u, p):
+    """∂(supplied, dissipated power)/∂x: dense array 2 × 2."""
+    _J = numpy.zeros(AUDIT_JAC_SHAPE)
+    _J[_AUDIT_JAC_ROWS, _AUDIT_JAC_COLS] = audit_jac_values(t, x, u, p)
+    return _J
 
 
 def audit_powers(t, x, u, p):

@@ -8,6 +8,7 @@
 #
 #     dx/dt = rhs(t, x, u, p)      state derivatives
 #     jac(t, x, u, p)              ∂rhs/∂x (dense, n × n)
+#     jac_values(t, x, u, p)       ∂rhs/∂x, nonzero entries in the CSC pattern JAC_INDPTR, JAC_INDICES
 #     signals(t, X, U, p)          every effort and flow over a time grid (X: n × m)
 #
 # State vector x:
@@ -81,16 +82,39 @@ def rhs(t, x, u, p):
     return numpy.array([b3__e, b9__e])
 
 
-def jac(t, x, u, p):
-    """Jacobian ∂(dx/dt)/∂x, derived symbolically."""
+JAC_SHAPE = (2, 2)
+JAC_INDPTR = (0, 2, 4)
+JAC_INDICES = (0, 1, 0, 1)
+_JAC_ROWS = numpy.array(JAC_INDICES, dtype=numpy.intp)
+_JAC_COLS = numpy.repeat(numpy.arange(2), numpy.diff(JAC_INDPTR))
+
+
+def jac_values(t, x, u, p):
+    """∂(dx/dt)/∂x, derived symbolically: the nonzero entries in the CSC order of JAC_INDPTR, JAC_INDICES."""
     _, _ = x
     _, _ = u
     Ra, La, Km, J_rotor, b_rotor, n_gear, J_load, b_load = p
-    _J = numpy.zeros((2, 2))
-    _J[0, 0] = -Ra/La
-    _J[0, 1] = -Km*n_gear/(J_load + J_rotor*n_gear**2)
-    _J[1, 0] = Km*n_gear/La
-    _J[1, 1] = -b_load/(J_load + J_rotor*n_gear**2) - b_rotor*n_gear**2/(J_load + J_rotor*n_gear**2)
+    _d0_l_a__f = 1/La
+    _d0_r_a__e = Ra*_d0_l_a__f
+    _d1_inertia__f = 1/(J_load + J_rotor*n_gear**2)
+    _d1_gear__in__f = _d1_inertia__f*n_gear
+    _d1_motor__in__e = Km*_d1_gear__in__f
+    _d0_motor__out__e = Km*_d0_l_a__f
+    _d1_b_rot__e = _d1_gear__in__f*b_rotor
+    _d0_gear__out__e = _d0_motor__out__e*n_gear
+    _d1_gear__out__e = -_d1_b_rot__e*n_gear
+    _d1_b_fric__e = _d1_inertia__f*b_load
+    _d1_b9__e = _d1_gear__out__e - _d1_b_fric__e
+    _v = [
+        -_d0_r_a__e, _d0_gear__out__e, -_d1_motor__in__e, _d1_b9__e,
+    ]
+    return numpy.array(_v, dtype=float)
+
+
+def jac(t, x, u, p):
+    """∂(dx/dt)/∂x, derived symbolically: dense array 2 × 2."""
+    _J = numpy.zeros(JAC_SHAPE)
+    _J[_JAC_ROWS, _JAC_COLS] = jac_values(t, x, u, p)
     return _J
 
 
@@ -208,17 +232,41 @@ def powers(t, _X, _U, p):
     }
 
 
-def audit_jac(t, x, u, p):
-    """∂(supplied, dissipated power)/∂x: array (2, n)."""
+AUDIT_JAC_SHAPE = (2, 2)
+AUDIT_JAC_INDPTR = (0, 2, 4)
+AUDIT_JAC_INDICES = (0, 1, 0, 1)
+_AUDIT_JAC_ROWS = numpy.array(AUDIT_JAC_INDICES, dtype=numpy.intp)
+_AUDIT_JAC_COLS = numpy.repeat(numpy.arange(2), numpy.diff(AUDIT_JAC_INDPTR))
+
+
+def audit_jac_values(t, x, u, p):
+    """∂(supplied, dissipated power)/∂x: the nonzero entries in the CSC order of AUDIT_JAC_INDPTR, AUDIT_JAC_INDICES."""
     l_a__p, inertia__p = x
     v_a, tau_load = u
     Ra, La, _, J_rotor, b_rotor, n_gear, J_load, b_load = p
-    _A = numpy.zeros((2, 2))
-    _A[0, 0] = v_a/La
-    _A[0, 1] = -tau_load/(J_load + J_rotor*n_gear**2)
-    _A[1, 0] = 2*Ra*l_a__p/La**2
-    _A[1, 1] = 2*b_load*inertia__p/(J_load + J_rotor*n_gear**2)**2 + 2*b_rotor*inertia__p*n_gear**2/(J_load + J_rotor*n_gear**2)**2
-    return _A
+    l_a__f = l_a__p/La
+    _d0_l_a__f = 1/La
+    r_a__e = Ra*l_a__f
+    _d0_r_a__e = Ra*_d0_l_a__f
+    inertia__f = inertia__p/(J_load + J_rotor*n_gear**2)
+    _d1_inertia__f = 1/(J_load + J_rotor*n_gear**2)
+    gear__in__f = inertia__f*n_gear
+    _d1_gear__in__f = _d1_inertia__f*n_gear
+    b_rot__e = b_rotor*gear__in__f
+    _d1_b_rot__e = _d1_gear__in__f*b_rotor
+    b_fric__e = b_load*inertia__f
+    _d1_b_fric__e = _d1_inertia__f*b_load
+    _v = [
+        _d0_l_a__f*v_a, _d0_l_a__f*r_a__e + _d0_r_a__e*l_a__f, -_d1_inertia__f*tau_load, _d1_b_fric__e*inertia__f + _d1_b_rot__e*gear__in__f + _d1_gear__in__f*b_rot__e + _d1_inertia__f*b_fric__e,
+    ]
+    return numpy.array(_v, dtype=float)
+
+
+def audit_jac(t, x, u, p):
+    """∂(supplied, dissipated power)/∂x: dense array 2 × 2."""
+    _J = numpy.zeros(AUDIT_JAC_SHAPE)
+    _J[_AUDIT_JAC_ROWS, _AUDIT_JAC_COLS] = audit_jac_values(t, x, u, p)
+    return _J
 
 
 def audit_powers(t, x, u, p):

@@ -8,6 +8,7 @@
 #
 #     dx/dt = rhs(t, x, u, p)      state derivatives
 #     jac(t, x, u, p)              ∂rhs/∂x (dense, n × n)
+#     jac_values(t, x, u, p)       ∂rhs/∂x, nonzero entries in the CSC pattern JAC_INDPTR, JAC_INDICES
 #     signals(t, X, U, p)          every effort and flow over a time grid (X: n × m)
 #
 # State vector x:
@@ -85,20 +86,47 @@ def rhs(t, x, u, p):
     return numpy.array([b2__e, b6__f, b10__e])
 
 
-def jac(t, x, u, p):
-    """Jacobian ∂(dx/dt)/∂x, derived symbolically."""
+JAC_SHAPE = (3, 3)
+JAC_INDPTR = (0, 3, 5, 8)
+JAC_INDICES = (0, 1, 2, 0, 2, 0, 1, 2)
+_JAC_ROWS = numpy.array(JAC_INDICES, dtype=numpy.intp)
+_JAC_COLS = numpy.repeat(numpy.arange(3), numpy.diff(JAC_INDPTR))
+
+
+def jac_values(t, x, u, p):
+    """∂(dx/dt)/∂x, derived symbolically: the nonzero entries in the CSC order of JAC_INDPTR, JAC_INDICES."""
     input__p, shaft__q, output__p = x
     _, _ = u
     J_in, J_out, k_sh, c_sh, n_from, n_to, t_shift, T_shift, a_loss = p
-    _J = numpy.zeros((3, 3))
-    _J[0, 0] = -c_sh*(n_from + (n_to - n_from)*min(1, max(0, (t - t_shift)/T_shift)))*(((n_from + (n_to - n_from)*min(1, max(0, (t - t_shift)/T_shift)))/(1 - a_loss*math.sin(math.pi*min(1, max(0, (t - t_shift)/T_shift)))**2)) if (input__p*(c_sh*(-output__p/J_out + input__p*(n_from + (n_to - n_from)*min(1, max(0, (t - t_shift)/T_shift)))/J_in) + k_sh*shaft__q)/J_in >= 0) else ((1 - a_loss*math.sin(math.pi*min(1, max(0, (t - t_shift)/T_shift)))**2)*(n_from + (n_to - n_from)*min(1, max(0, (t - t_shift)/T_shift)))))/J_in
-    _J[0, 1] = -k_sh*(((n_from + (n_to - n_from)*min(1, max(0, (t - t_shift)/T_shift)))/(1 - a_loss*math.sin(math.pi*min(1, max(0, (t - t_shift)/T_shift)))**2)) if (input__p*(c_sh*(-output__p/J_out + input__p*(n_from + (n_to - n_from)*min(1, max(0, (t - t_shift)/T_shift)))/J_in) + k_sh*shaft__q)/J_in >= 0) else ((1 - a_loss*math.sin(math.pi*min(1, max(0, (t - t_shift)/T_shift)))**2)*(n_from + (n_to - n_from)*min(1, max(0, (t - t_shift)/T_shift)))))
-    _J[0, 2] = c_sh*(((n_from + (n_to - n_from)*min(1, max(0, (t - t_shift)/T_shift)))/(1 - a_loss*math.sin(math.pi*min(1, max(0, (t - t_shift)/T_shift)))**2)) if (input__p*(c_sh*(-output__p/J_out + input__p*(n_from + (n_to - n_from)*min(1, max(0, (t - t_shift)/T_shift)))/J_in) + k_sh*shaft__q)/J_in >= 0) else ((1 - a_loss*math.sin(math.pi*min(1, max(0, (t - t_shift)/T_shift)))**2)*(n_from + (n_to - n_from)*min(1, max(0, (t - t_shift)/T_shift)))))/J_out
-    _J[1, 0] = (n_from + (n_to - n_from)*min(1, max(0, (t - t_shift)/T_shift)))/J_in
-    _J[1, 2] = -1/J_out
-    _J[2, 0] = c_sh*(n_from + (n_to - n_from)*min(1, max(0, (t - t_shift)/T_shift)))/J_in
-    _J[2, 1] = k_sh
-    _J[2, 2] = -c_sh/J_out
+    input__f = input__p/J_in
+    _d0_input__f = 1/J_in
+    shaft__e = k_sh*shaft__q
+    s_shift = min(1, max(0, (t - t_shift)/T_shift))
+    mu_w = n_from + s_shift*(n_to - n_from)
+    gear__out__f = input__f*mu_w
+    _d0_gear__out__f = _d0_input__f*mu_w
+    output__f = output__p/J_out
+    _d2_output__f = 1/J_out
+    b6__f = gear__out__f - output__f
+    shaft_damping__e = b6__f*c_sh
+    _d0_shaft_damping__e = _d0_gear__out__f*c_sh
+    _d2_shaft_damping__e = -_d2_output__f*c_sh
+    b6__e = shaft__e + shaft_damping__e
+    eta = 1 - a_loss*math.sin(math.pi*s_shift)**2
+    mu_tau = ((mu_w/eta) if (b6__e*input__f >= 0) else (eta*mu_w))
+    _d0_gear__in__e = _d0_shaft_damping__e*mu_tau
+    _d1_gear__in__e = k_sh*mu_tau
+    _d2_gear__in__e = _d2_shaft_damping__e*mu_tau
+    _v = [
+        -_d0_gear__in__e, _d0_gear__out__f, _d0_shaft_damping__e, -_d1_gear__in__e, k_sh, -_d2_gear__in__e, -_d2_output__f, _d2_shaft_damping__e,
+    ]
+    return numpy.array(_v, dtype=float)
+
+
+def jac(t, x, u, p):
+    """∂(dx/dt)/∂x, derived symbolically: dense array 3 × 3."""
+    _J = numpy.zeros(JAC_SHAPE)
+    _J[_JAC_ROWS, _JAC_COLS] = jac_values(t, x, u, p)
     return _J
 
 
@@ -222,18 +250,49 @@ def powers(t, _X, _U, p):
     }
 
 
-def audit_jac(t, x, u, p):
-    """∂(supplied, dissipated power)/∂x: array (2, n)."""
+AUDIT_JAC_SHAPE = (2, 3)
+AUDIT_JAC_INDPTR = (0, 2, 3, 5)
+AUDIT_JAC_INDICES = (0, 1, 1, 0, 1)
+_AUDIT_JAC_ROWS = numpy.array(AUDIT_JAC_INDICES, dtype=numpy.intp)
+_AUDIT_JAC_COLS = numpy.repeat(numpy.arange(3), numpy.diff(AUDIT_JAC_INDPTR))
+
+
+def audit_jac_values(t, x, u, p):
+    """∂(supplied, dissipated power)/∂x: the nonzero entries in the CSC order of AUDIT_JAC_INDPTR, AUDIT_JAC_INDICES."""
     input__p, shaft__q, output__p = x
     T_drive, T_load = u
     J_in, J_out, k_sh, c_sh, n_from, n_to, t_shift, T_shift, a_loss = p
-    _A = numpy.zeros((2, 3))
-    _A[0, 0] = T_drive/J_in
-    _A[0, 2] = -T_load/J_out
-    _A[1, 0] = (c_sh*(-output__p/J_out + input__p*(n_from + (n_to - n_from)*min(1, max(0, (t - t_shift)/T_shift)))/J_in) + k_sh*shaft__q)*(((n_from + (n_to - n_from)*min(1, max(0, (t - t_shift)/T_shift)))/(1 - a_loss*math.sin(math.pi*min(1, max(0, (t - t_shift)/T_shift)))**2)) if (input__p*(c_sh*(-output__p/J_out + input__p*(n_from + (n_to - n_from)*min(1, max(0, (t - t_shift)/T_shift)))/J_in) + k_sh*shaft__q)/J_in >= 0) else ((1 - a_loss*math.sin(math.pi*min(1, max(0, (t - t_shift)/T_shift)))**2)*(n_from + (n_to - n_from)*min(1, max(0, (t - t_shift)/T_shift)))))/J_in - (n_from + (n_to - n_from)*min(1, max(0, (t - t_shift)/T_shift)))*(c_sh*(-output__p/J_out + input__p*(n_from + (n_to - n_from)*min(1, max(0, (t - t_shift)/T_shift)))/J_in) + k_sh*shaft__q)/J_in + c_sh*(n_from + (n_to - n_from)*min(1, max(0, (t - t_shift)/T_shift)))*(-2*output__p/J_out + 2*input__p*(n_from + (n_to - n_from)*min(1, max(0, (t - t_shift)/T_shift)))/J_in)/J_in - c_sh*input__p*(n_from + (n_to - n_from)*min(1, max(0, (t - t_shift)/T_shift)))**2/J_in**2 + c_sh*input__p*(n_from + (n_to - n_from)*min(1, max(0, (t - t_shift)/T_shift)))*(((n_from + (n_to - n_from)*min(1, max(0, (t - t_shift)/T_shift)))/(1 - a_loss*math.sin(math.pi*min(1, max(0, (t - t_shift)/T_shift)))**2)) if (input__p*(c_sh*(-output__p/J_out + input__p*(n_from + (n_to - n_from)*min(1, max(0, (t - t_shift)/T_shift)))/J_in) + k_sh*shaft__q)/J_in >= 0) else ((1 - a_loss*math.sin(math.pi*min(1, max(0, (t - t_shift)/T_shift)))**2)*(n_from + (n_to - n_from)*min(1, max(0, (t - t_shift)/T_shift)))))/J_in**2
-    _A[1, 1] = input__p*k_sh*(((n_from + (n_to - n_from)*min(1, max(0, (t - t_shift)/T_shift)))/(1 - a_loss*math.sin(math.pi*min(1, max(0, (t - t_shift)/T_shift)))**2)) if (input__p*(c_sh*(-output__p/J_out + input__p*(n_from + (n_to - n_from)*min(1, max(0, (t - t_shift)/T_shift)))/J_in) + k_sh*shaft__q)/J_in >= 0) else ((1 - a_loss*math.sin(math.pi*min(1, max(0, (t - t_shift)/T_shift)))**2)*(n_from + (n_to - n_from)*min(1, max(0, (t - t_shift)/T_shift)))))/J_in - input__p*k_sh*(n_from + (n_to - n_from)*min(1, max(0, (t - t_shift)/T_shift)))/J_in
-    _A[1, 2] = -c_sh*(-2*output__p/J_out + 2*input__p*(n_from + (n_to - n_from)*min(1, max(0, (t - t_shift)/T_shift)))/J_in)/J_out + c_sh*input__p*(n_from + (n_to - n_from)*min(1, max(0, (t - t_shift)/T_shift)))/(J_in*J_out) - c_sh*input__p*(((n_from + (n_to - n_from)*min(1, max(0, (t - t_shift)/T_shift)))/(1 - a_loss*math.sin(math.pi*min(1, max(0, (t - t_shift)/T_shift)))**2)) if (input__p*(c_sh*(-output__p/J_out + input__p*(n_from + (n_to - n_from)*min(1, max(0, (t - t_shift)/T_shift)))/J_in) + k_sh*shaft__q)/J_in >= 0) else ((1 - a_loss*math.sin(math.pi*min(1, max(0, (t - t_shift)/T_shift)))**2)*(n_from + (n_to - n_from)*min(1, max(0, (t - t_shift)/T_shift)))))/(J_in*J_out)
-    return _A
+    input__f = input__p/J_in
+    _d0_input__f = 1/J_in
+    shaft__e = k_sh*shaft__q
+    s_shift = min(1, max(0, (t - t_shift)/T_shift))
+    mu_w = n_from + s_shift*(n_to - n_from)
+    gear__out__f = input__f*mu_w
+    _d0_gear__out__f = _d0_input__f*mu_w
+    output__f = output__p/J_out
+    _d2_output__f = 1/J_out
+    b6__f = gear__out__f - output__f
+    shaft_damping__e = b6__f*c_sh
+    _d0_shaft_damping__e = _d0_gear__out__f*c_sh
+    _d2_shaft_damping__e = -_d2_output__f*c_sh
+    b6__e = shaft__e + shaft_damping__e
+    eta = 1 - a_loss*math.sin(math.pi*s_shift)**2
+    mu_tau = ((mu_w/eta) if (b6__e*input__f >= 0) else (eta*mu_w))
+    gear__in__e = b6__e*mu_tau
+    _d0_gear__in__e = _d0_shaft_damping__e*mu_tau
+    _d1_gear__in__e = k_sh*mu_tau
+    _d2_gear__in__e = _d2_shaft_damping__e*mu_tau
+    _v = [
+        T_drive*_d0_input__f, _d0_gear__in__e*input__f + _d0_gear__out__f*shaft_damping__e + _d0_input__f*gear__in__e + _d0_shaft_damping__e*b6__f - _d0_gear__out__f*b6__e - _d0_shaft_damping__e*gear__out__f, _d1_gear__in__e*input__f - gear__out__f*k_sh, -T_load*_d2_output__f, _d2_gear__in__e*input__f + _d2_shaft_damping__e*b6__f - _d2_output__f*shaft_damping__e - _d2_shaft_damping__e*gear__out__f,
+    ]
+    return numpy.array(_v, dtype=float)
+
+
+def audit_jac(t, x, u, p):
+    """∂(supplied, dissipated power)/∂x: dense array 2 × 3."""
+    _J = numpy.zeros(AUDIT_JAC_SHAPE)
+    _J[_AUDIT_JAC_ROWS, _AUDIT_JAC_COLS] = audit_jac_values(t, x, u, p)
+    return _J
 
 
 def audit_powers(t, x, u, p):

@@ -8,6 +8,7 @@
 #
 #     dx/dt = rhs(t, x, u, p)      state derivatives
 #     jac(t, x, u, p)              ∂rhs/∂x (dense, n × n)
+#     jac_values(t, x, u, p)       ∂rhs/∂x, nonzero entries in the CSC pattern JAC_INDPTR, JAC_INDICES
 #     signals(t, X, U, p)          every effort and flow over a time grid (X: n × m)
 #
 # State vector x:
@@ -135,12 +136,27 @@ def rhs(t, x, u, p):
     return numpy.array([b7__e])
 
 
-def jac(t, x, u, p):
-    """Jacobian ∂(dx/dt)/∂x, derived symbolically (not available: implicit blocks; solvers estimate it)."""
+JAC_SHAPE = (1, 1)
+JAC_INDPTR = (0, 0)
+JAC_INDICES = ()
+_JAC_ROWS = numpy.array(JAC_INDICES, dtype=numpy.intp)
+_JAC_COLS = numpy.repeat(numpy.arange(1), numpy.diff(JAC_INDPTR))
+
+
+def jac_values(t, x, u, p):
+    """∂(dx/dt)/∂x (not available: implicit blocks; solvers estimate it): the nonzero entries in the CSC order of JAC_INDPTR, JAC_INDICES."""
     _, = x
     _, = u
     _, _, _, _, _ = p
-    _J = numpy.zeros((1, 1))
+    _v = [
+    ]
+    return numpy.array(_v, dtype=float)
+
+
+def jac(t, x, u, p):
+    """∂(dx/dt)/∂x (not available: implicit blocks; solvers estimate it): dense array 1 × 1."""
+    _J = numpy.zeros(JAC_SHAPE)
+    _J[_JAC_ROWS, _JAC_COLS] = jac_values(t, x, u, p)
     return _J
 
 

@@ -8,6 +8,7 @@
 #
 #     dx/dt = rhs(t, x, u, p)      state derivatives
 #     jac(t, x, u, p)              ∂rhs/∂x (dense, n × n)
+#     jac_values(t, x, u, p)       ∂rhs/∂x, nonzero entries in the CSC pattern JAC_INDPTR, JAC_INDICES
 #     signals(t, X, U, p)          every effort and flow over a time grid (X: n × m)
 #
 # State vector x:
@@ -82,16 +83,42 @@ def rhs(t, x, u, p):
     return numpy.array([b2__e, b7__e])
 
 
-def jac(t, x, u, p):
-    """Jacobian ∂(dx/dt)/∂x, derived symbolically."""
+JAC_SHAPE = (2, 2)
+JAC_INDPTR = (0, 2, 4)
+JAC_INDICES = (0, 1, 0, 1)
+_JAC_ROWS = numpy.array(JAC_INDICES, dtype=numpy.intp)
+_JAC_COLS = numpy.repeat(numpy.arange(2), numpy.diff(JAC_INDPTR))
+
+
+def jac_values(t, x, u, p):
+    """∂(dx/dt)/∂x, derived symbolically: the nonzero entries in the CSC order of JAC_INDPTR, JAC_INDICES."""
     _, _ = x
     _, _, _ = u
     r_s, r_r, J_s, J_r, b_s, b_r, b_c = p
-    _J = numpy.zeros((2, 2))
-    _J[0, 0] = -b_s/J_s - b_c*r_s**2/(J_s*(r_r + r_s)**2)
-    _J[0, 1] = -b_c*r_r*r_s/(J_r*(r_r + r_s)**2)
-    _J[1, 0] = -b_c*r_r*r_s/(J_s*(r_r + r_s)**2)
-    _J[1, 1] = -b_r/J_r - b_c*r_r**2/(J_r*(r_r + r_s)**2)
+    _d0_sun__f = 1/J_s
+    _d0_bear_s__e = _d0_sun__f*b_s
+    _d0_tf_s__out__f = _d0_sun__f*r_s/(r_r + r_s)
+    _d1_ring__f = 1/J_r
+    _d1_tf_r__out__f = _d1_ring__f*r_r/(r_r + r_s)
+    _d0_bear_c__e = _d0_tf_s__out__f*b_c
+    _d1_bear_c__e = _d1_tf_r__out__f*b_c
+    _d0_tf_s__in__e = _d0_bear_c__e*r_s/(r_r + r_s)
+    _d1_tf_s__in__e = _d1_bear_c__e*r_s/(r_r + r_s)
+    _d0_b2__e = -_d0_bear_s__e - _d0_tf_s__in__e
+    _d1_bear_r__e = _d1_ring__f*b_r
+    _d0_tf_r__in__e = _d0_bear_c__e*r_r/(r_r + r_s)
+    _d1_tf_r__in__e = _d1_bear_c__e*r_r/(r_r + r_s)
+    _d1_b7__e = -_d1_bear_r__e - _d1_tf_r__in__e
+    _v = [
+        _d0_b2__e, -_d0_tf_r__in__e, -_d1_tf_s__in__e, _d1_b7__e,
+    ]
+    return numpy.array(_v, dtype=float)
+
+
+def jac(t, x, u, p):
+    """∂(dx/dt)/∂x, derived symbolically: dense array 2 × 2."""
+    _J = numpy.zeros(JAC_SHAPE)
+    _J[_JAC_ROWS, _JAC_COLS] = jac_values(t, x, u, p)
     return _J
 
 
@@ -219,17 +246,45 @@ def powers(t, _X, _U, p):
     }
 
 
-def audit_jac(t, x, u, p):
-    """∂(supplied, dissipated power)/∂x: array (2, n)."""
+AUDIT_JAC_SHAPE = (2, 2)
+AUDIT_JAC_INDPTR = (0, 2, 4)
+AUDIT_JAC_INDICES = (0, 1, 0, 1)
+_AUDIT_JAC_ROWS = numpy.array(AUDIT_JAC_INDICES, dtype=numpy.intp)
+_AUDIT_JAC_COLS = numpy.repeat(numpy.arange(2), numpy.diff(AUDIT_JAC_INDPTR))
+
+
+def audit_jac_values(t, x, u, p):
+    """∂(supplied, dissipated power)/∂x: the nonzero entries in the CSC order of AUDIT_JAC_INDPTR, AUDIT_JAC_INDICES."""
     sun__p, ring__p = x
     tau_s, tau_r, tau_c = u
     r_s, r_r, J_s, J_r, b_s, b_r, b_c = p
-    _A = numpy.zeros((2, 2))
-    _A[0, 0] = tau_s/J_s - r_s*tau_c/(J_s*(r_r + r_s))
-    _A[0, 1] = tau_r/J_r - r_r*tau_c/(J_r*(r_r + r_s))
-    _A[1, 0] = 2*b_s*sun__p/J_s**2 + b_c*r_s*(2*r_r*ring__p/(J_r*(r_r + r_s)) + 2*r_s*sun__p/(J_s*(r_r + r_s)))/(J_s*(r_r + r_s))
-    _A[1, 1] = 2*b_r*ring__p/J_r**2 + b_c*r_r*(2*r_r*ring__p/(J_r*(r_r + r_s)) + 2*r_s*sun__p/(J_s*(r_r + r_s)))/(J_r*(r_r + r_s))
-    return _A
+    sun__f = sun__p/J_s
+    _d0_sun__f = 1/J_s
+    bear_s__e = b_s*sun__f
+    _d0_bear_s__e = _d0_sun__f*b_s
+    tf_s__out__f = r_s*sun__f/(r_r + r_s)
+    _d0_tf_s__out__f = _d0_sun__f*r_s/(r_r + r_s)
+    ring__f = ring__p/J_r
+    _d1_ring__f = 1/J_r
+    tf_r__out__f = r_r*ring__f/(r_r + r_s)
+    _d1_tf_r__out__f = _d1_ring__f*r_r/(r_r + r_s)
+    b11__f = tf_r__out__f + tf_s__out__f
+    bear_c__e = b11__f*b_c
+    _d0_bear_c__e = _d0_tf_s__out__f*b_c
+    _d1_bear_c__e = _d1_tf_r__out__f*b_c
+    bear_r__e = b_r*ring__f
+    _d1_bear_r__e = _d1_ring__f*b_r
+    _v = [
+        _d0_sun__f*tau_s - _d0_tf_s__out__f*tau_c, _d0_bear_c__e*b11__f + _d0_bear_s__e*sun__f + _d0_sun__f*bear_s__e + _d0_tf_s__out__f*bear_c__e, _d1_ring__f*tau_r - _d1_tf_r__out__f*tau_c, _d1_bear_c__e*b11__f + _d1_bear_r__e*ring__f + _d1_ring__f*bear_r__e + _d1_tf_r__out__f*bear_c__e,
+    ]
+    return numpy.array(_v, dtype=float)
+
+
+def audit_jac(t, x, u, p):
+    """∂(supplied, dissipated power)/∂x: dense array 2 × 2."""
+    _J = numpy.zeros(AUDIT_JAC_SHAPE)
+    _J[_AUDIT_JAC_ROWS, _AUDIT_JAC_COLS] = audit_jac_values(t, x, u, p)
+    return _J
 
 
 def audit_powers(t, x, u, p):

@@ -8,6 +8,7 @@
 #
 #     dx/dt = rhs(t, x, u, p)      state derivatives
 #     jac(t, x, u, p)              ∂rhs/∂x (dense, n × n)
+#     jac_values(t, x, u, p)       ∂rhs/∂x, nonzero entries in the CSC pattern JAC_INDPTR, JAC_INDICES
 #     signals(t, X, U, p)          every effort and flow over a time grid (X: n × m)
 #
 # State vector x:
@@ -76,22 +77,33 @@ def rhs(t, x, u, p):
     return numpy.array([b2__f, b4__e, b6__f, b6__e])
 
 
-def jac(t, x, u, p):
-    """Jacobian ∂(dx/dt)/∂x, derived symbolically."""
+JAC_SHAPE = (4, 4)
+JAC_INDPTR = (0, 1, 5, 7, 10)
+JAC_INDICES = (1, 0, 1, 2, 3, 1, 3, 1, 2, 3)
+_JAC_ROWS = numpy.array(JAC_INDICES, dtype=numpy.intp)
+_JAC_COLS = numpy.repeat(numpy.arange(4), numpy.diff(JAC_INDPTR))
+
+
+def jac_values(t, x, u, p):
+    """∂(dx/dt)/∂x, derived symbolically: the nonzero entries in the CSC order of JAC_INDPTR, JAC_INDICES."""
     _, _, _, _ = x
     _, = u
     ms, mu, ks, cs, kt = p
-    _J = numpy.zeros((4, 4))
-    _J[0, 1] = -1/mu
-    _J[1, 0] = kt
-    _J[1, 1] = -cs/mu
-    _J[1, 2] = -ks
-    _J[1, 3] = cs/ms
-    _J[2, 1] = 1/mu
-    _J[2, 3] = -1/ms
-    _J[3, 1] = cs/mu
-    _J[3, 2] = ks
-    _J[3, 3] = -cs/ms
+    _d1_wheel__f = 1/mu
+    _d3_body__f = 1/ms
+    _d1_damper__e = _d1_wheel__f*cs
+    _d3_damper__e = -_d3_body__f*cs
+    _v = [
+        kt, -_d1_wheel__f, -_d1_damper__e, _d1_wheel__f, _d1_damper__e, -ks, ks, -_d3_damper__e,
+        -_d3_body__f, _d3_damper__e,
+    ]
+    return numpy.array(_v, dtype=float)
+
+
+def jac(t, x, u, p):
+    """∂(dx/dt)/∂x, derived symbolically: dense array 4 × 4."""
+    _J = numpy.zeros(JAC_SHAPE)
+    _J[_JAC_ROWS, _JAC_COLS] = jac_values(t, x, u, p)
     return _J
 
 
@@ -192,16 +204,37 @@ def powers(t, _X, _U, p):
     }
 
 
-def audit_jac(t, x, u, p):
-    """∂(supplied, dissipated power)/∂x: array (2, n)."""
+AUDIT_JAC_SHAPE = (2, 4)
+AUDIT_JAC_INDPTR = (0, 1, 2, 2, 3)
+AUDIT_JAC_INDICES = (0, 1, 1)
+_AUDIT_JAC_ROWS = numpy.array(AUDIT_JAC_INDICES, dtype=numpy.intp)
+_AUDIT_JAC_COLS = numpy.repeat(numpy.arange(4), numpy.diff(AUDIT_JAC_INDPTR))
+
+
+def audit_jac_values(t, x, u, p):
+    """∂(supplied, dissipated power)/∂x: the nonzero entries in the CSC order of AUDIT_JAC_INDPTR, AUDIT_JAC_INDICES."""
     _, wheel__p, _, body__p = x
     v_road, = u
     ms, mu, _, cs, kt = p
-    _A = numpy.zeros((2, 4))
-    _A[0, 0] = kt*v_road
-    _A[1, 1] = cs*(-2*body__p/ms + 2*wheel__p/mu)/mu
-    _A[1, 3] = -cs*(-2*body__p/ms + 2*wheel__p/mu)/ms
-    return _A
+    wheel__f = wheel__p/mu
+    _d1_wheel__f = 1/mu
+    body__f = body__p/ms
+    _d3_body__f = 1/ms
+    b6__f = wheel__f - body__f
+    damper__e = b6__f*cs
+    _d1_damper__e = _d1_wheel__f*cs
+    _d3_damper__e = -_d3_body__f*cs
+    _v = [
+        kt*v_road, _d1_damper__e*b6__f + _d1_wheel__f*damper__e, _d3_damper__e*b6__f - _d3_body__f*damper__e,
+    ]
+    return numpy.array(_v, dtype=float)
+
+
+def audit_jac(t, x, u, p):
+    """∂(supplied, dissipated power)/∂x: dense array 2 × 4."""
+    _J = numpy.zeros(AUDIT_JAC_SHAPE)
+    _J[_AUDIT_JAC_ROWS, _AUDIT_JAC_COLS] = audit_jac_values(t, x, u, p)
+    return _J
 
 
 def audit_powers(t, x, u, p):

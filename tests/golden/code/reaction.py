@@ -8,6 +8,7 @@
 #
 #     dx/dt = rhs(t, x, u, p)      state derivatives
 #     jac(t, x, u, p)              ∂rhs/∂x (dense, n × n)
+#     jac_values(t, x, u, p)       ∂rhs/∂x, nonzero entries in the CSC pattern JAC_INDPTR, JAC_INDICES
 #     signals(t, X, U, p)          every effort and flow over a time grid (X: n × m)
 #
 # State vector x:
@@ -84,20 +85,60 @@ def rhs(t, x, u, p):
     return numpy.array([-nu_A__in__f, -rxn__fwd__f, nu_C__out__f])
 
 
-def jac(t, x, u, p):
-    """Jacobian ∂(dx/dt)/∂x, derived symbolically."""
+JAC_SHAPE = (3, 3)
+JAC_INDPTR = (0, 3, 6, 9)
+JAC_INDICES = (0, 1, 2, 0, 1, 2, 0, 1, 2)
+_JAC_ROWS = numpy.array(JAC_INDICES, dtype=numpy.intp)
+_JAC_COLS = numpy.repeat(numpy.arange(3), numpy.diff(JAC_INDPTR))
+
+
+def jac_values(t, x, u, p):
+    """∂(dx/dt)/∂x, derived symbolically: the nonzero entries in the CSC order of JAC_INDPTR, JAC_INDICES."""
     species__A__q, species__B__q, species__C__q = x
     Rg, T, p_tot, p_std, h_A, s_A, h_B, s_B, h_C, s_C, k_plus = p
-    _J = numpy.zeros((3, 3))
-    _J[0, 0] = -4*k_plus*species__C__q**2*math.exp((-h_B - 2*h_A + 2*h_C + T*s_B - 2*T*s_C + 2*T*s_A - Rg*T*math.log(p_tot/p_std))/(Rg*T))/(species__A__q + species__B__q + species__C__q)**3 - 2*k_plus*(Rg*T*(2/species__A__q - (2*species__A__q + 2*species__B__q + 2*species__C__q)/(species__A__q + species__B__q + species__C__q)**2) - 1/2*Rg*T*(2*species__A__q + 2*species__B__q + 2*species__C__q)/(species__A__q + species__B__q + species__C__q)**2)*math.exp((Rg*T*(-math.log((species__A__q + species__B__q + species__C__q)**2) + math.log(species__A__q**2)) + (1/2)*Rg*T*(-math.log((species__A__q + species__B__q + species__C__q)**2) + math.log(species__B__q**2)))/(Rg*T))/(Rg*T)
-    _J[0, 1] = -4*k_plus*species__C__q**2*math.exp((-h_B - 2*h_A + 2*h_C + T*s_B - 2*T*s_C + 2*T*s_A - Rg*T*math.log(p_tot/p_std))/(Rg*T))/(species__A__q + species__B__q + species__C__q)**3 - 2*k_plus*((1/2)*Rg*T*(2/species__B__q - (2*species__A__q + 2*species__B__q + 2*species__C__q)/(species__A__q + species__B__q + species__C__q)**2) - Rg*T*(2*species__A__q + 2*species__B__q + 2*species__C__q)/(species__A__q + species__B__q + species__C__q)**2)*math.exp((Rg*T*(-math.log((species__A__q + species__B__q + species__C__q)**2) + math.log(species__A__q**2)) + (1/2)*Rg*T*(-math.log((species__A__q + species__B__q + species__C__q)**2) + math.log(species__B__q**2)))/(Rg*T))/(Rg*T)
-    _J[0, 2] = -4*k_plus*species__C__q**2*math.exp((-h_B - 2*h_A + 2*h_C + T*s_B - 2*T*s_C + 2*T*s_A - Rg*T*math.log(p_tot/p_std))/(Rg*T))/(species__A__q + species__B__q + species__C__q)**3 + 3*k_plus*(2*species__A__q + 2*species__B__q + 2*species__C__q)*math.exp((Rg*T*(-math.log((species__A__q + species__B__q + species__C__q)**2) + math.log(species__A__q**2)) + (1/2)*Rg*T*(-math.log((species__A__q + species__B__q + species__C__q)**2) + math.log(species__B__q**2)))/(Rg*T))/(species__A__q + species__B__q + species__C__q)**2 + 4*k_plus*species__C__q*math.exp((-h_B - 2*h_A + 2*h_C + T*s_B - 2*T*s_C + 2*T*s_A - Rg*T*math.log(p_tot/p_std))/(Rg*T))/(species__A__q + species__B__q + species__C__q)**2
-    _J[1, 0] = -2*k_plus*species__C__q**2*math.exp((-h_B - 2*h_A + 2*h_C + T*s_B - 2*T*s_C + 2*T*s_A - Rg*T*math.log(p_tot/p_std))/(Rg*T))/(species__A__q + species__B__q + species__C__q)**3 - k_plus*(Rg*T*(2/species__A__q - (2*species__A__q + 2*species__B__q + 2*species__C__q)/(species__A__q + species__B__q + species__C__q)**2) - 1/2*Rg*T*(2*species__A__q + 2*species__B__q + 2*species__C__q)/(species__A__q + species__B__q + species__C__q)**2)*math.exp((Rg*T*(-math.log((species__A__q + species__B__q + species__C__q)**2) + math.log(species__A__q**2)) + (1/2)*Rg*T*(-math.log((species__A__q + species__B__q + species__C__q)**2) + math.log(species__B__q**2)))/(Rg*T))/(Rg*T)
-    _J[1, 1] = -2*k_plus*species__C__q**2*math.exp((-h_B - 2*h_A + 2*h_C + T*s_B - 2*T*s_C + 2*T*s_A - Rg*T*math.log(p_tot/p_std))/(Rg*T))/(species__A__q + species__B__q + species__C__q)**3 - k_plus*((1/2)*Rg*T*(2/species__B__q - (2*species__A__q + 2*species__B__q + 2*species__C__q)/(species__A__q + species__B__q + species__C__q)**2) - Rg*T*(2*species__A__q + 2*species__B__q + 2*species__C__q)/(species__A__q + species__B__q + species__C__q)**2)*math.exp((Rg*T*(-math.log((species__A__q + species__B__q + species__C__q)**2) + math.log(species__A__q**2)) + (1/2)*Rg*T*(-math.log((species__A__q + species__B__q + species__C__q)**2) + math.log(species__B__q**2)))/(Rg*T))/(Rg*T)
-    _J[1, 2] = -2*k_plus*species__C__q**2*math.exp((-h_B - 2*h_A + 2*h_C + T*s_B - 2*T*s_C + 2*T*s_A - Rg*T*math.log(p_tot/p_std))/(Rg*T))/(species__A__q + species__B__q + species__C__q)**3 + 2*k_plus*species__C__q*math.exp((-h_B - 2*h_A + 2*h_C + T*s_B - 2*T*s_C + 2*T*s_A - Rg*T*math.log(p_tot/p_std))/(Rg*T))/(species__A__q + species__B__q + species__C__q)**2 + (3/2)*k_plus*(2*species__A__q + 2*species__B__q + 2*species__C__q)*math.exp((Rg*T*(-math.log((species__A__q + species__B__q + species__C__q)**2) + math.log(species__A__q**2)) + (1/2)*Rg*T*(-math.log((species__A__q + species__B__q + species__C__q)**2) + math.log(species__B__q**2)))/(Rg*T))/(species__A__q + species__B__q + species__C__q)**2
-    _J[2, 0] = 4*k_plus*species__C__q**2*math.exp((-h_B - 2*h_A + 2*h_C + T*s_B - 2*T*s_C + 2*T*s_A - Rg*T*math.log(p_tot/p_std))/(Rg*T))/(species__A__q + species__B__q + species__C__q)**3 + 2*k_plus*(Rg*T*(2/species__A__q - (2*species__A__q + 2*species__B__q + 2*species__C__q)/(species__A__q + species__B__q + species__C__q)**2) - 1/2*Rg*T*(2*species__A__q + 2*species__B__q + 2*species__C__q)/(species__A__q + species__B__q + species__C__q)**2)*math.exp((Rg*T*(-math.log((species__A__q + species__B__q + species__C__q)**2) + math.log(species__A__q**2)) + (1/2)*Rg*T*(-math.log((species__A__q + species__B__q + species__C__q)**2) + math.log(species__B__q**2)))/(Rg*T))/(Rg*T)
-    _J[2, 1] = 4*k_plus*species__C__q**2*math.exp((-h_B - 2*h_A + 2*h_C + T*s_B - 2*T*s_C + 2*T*s_A - Rg*T*math.log(p_tot/p_std))/(Rg*T))/(species__A__q + species__B__q + species__C__q)**3 + 2*k_plus*((1/2)*Rg*T*(2/species__B__q - (2*species__A__q + 2*species__B__q + 2*species__C__q)/(species__A__q + species__B__q + species__C__q)**2) - Rg*T*(2*species__A__q + 2*species__B__q + 2*species__C__q)/(species__A__q + species__B__q + species__C__q)**2)*math.exp((Rg*T*(-math.log((species__A__q + species__B__q + species__C__q)**2) + math.log(species__A__q**2)) + (1/2)*Rg*T*(-math.log((species__A__q + species__B__q + species__C__q)**2) + math.log(species__B__q**2)))/(Rg*T))/(Rg*T)
-    _J[2, 2] = -4*k_plus*species__C__q*math.exp((-h_B - 2*h_A + 2*h_C + T*s_B - 2*T*s_C + 2*T*s_A - Rg*T*math.log(p_tot/p_std))/(Rg*T))/(species__A__q + species__B__q + species__C__q)**2 - 3*k_plus*(2*species__A__q + 2*species__B__q + 2*species__C__q)*math.exp((Rg*T*(-math.log((species__A__q + species__B__q + species__C__q)**2) + math.log(species__A__q**2)) + (1/2)*Rg*T*(-math.log((species__A__q + species__B__q + species__C__q)**2) + math.log(species__B__q**2)))/(Rg*T))/(species__A__q + species__B__q + species__C__q)**2 + 4*k_plus*species__C__q**2*math.exp((-h_B - 2*h_A + 2*h_C + T*s_B - 2*T*s_C + 2*T*s_A - Rg*T*math.log(p_tot/p_std))/(Rg*T))/(species__A__q + species__B__q + species__C__q)**3
+    mu0_A = h_A - T*s_A + Rg*T*math.log(p_tot/p_std)
+    species__A__e = mu0_A + (1/2)*Rg*T*(-math.log((species__A__q + species__B__q + species__C__q)**2) + math.log(species__A__q**2))
+    _d0_species__A__e = (1/2)*Rg*T*(2/species__A__q - (2*species__A__q + 2*species__B__q + 2*species__C__q)/(species__A__q + species__B__q + species__C__q)**2)
+    _d1_species__A__e = -(1/2)*Rg*T*(2*species__A__q + 2*species__B__q + 2*species__C__q)/(species__A__q + species__B__q + species__C__q)**2
+    mu0_B = h_B - T*s_B + Rg*T*math.log(p_tot/p_std)
+    species__B__e = mu0_B + (1/2)*Rg*T*(-math.log((species__A__q + species__B__q + species__C__q)**2) + math.log(species__B__q**2))
+    _d1_species__B__e = (1/2)*Rg*T*(2/species__B__q - (2*species__A__q + 2*species__B__q + 2*species__C__q)/(species__A__q + species__B__q + species__C__q)**2)
+    mu0_C = h_C - T*s_C + Rg*T*math.log(p_tot/p_std)
+    species__C__e = mu0_C + (1/2)*Rg*T*(-math.log((species__A__q + species__B__q + species__C__q)**2) + math.log(species__C__q**2))
+    _d2_species__C__e = (1/2)*Rg*T*(2/species__C__q - (2*species__A__q + 2*species__B__q + 2*species__C__q)/(species__A__q + species__B__q + species__C__q)**2)
+    nu_A__out__e = 2*species__A__e
+    _d0_nu_A__out__e = 2*_d0_species__A__e
+    _d1_nu_A__out__e = 2*_d1_species__A__e
+    bond7__e = nu_A__out__e + species__B__e
+    _d0_bond7__e = _d0_nu_A__out__e + _d1_species__A__e
+    _d1_bond7__e = _d1_nu_A__out__e + _d1_species__B__e
+    _d2_bond7__e = _d1_nu_A__out__e + _d1_species__A__e
+    nu_C__in__e = 2*species__C__e
+    _d2_nu_C__in__e = 2*_d2_species__C__e
+    k_minus = k_plus*math.exp((-mu0_B - 2*mu0_A + 2*mu0_C)/(Rg*T))
+    _d0_rxn__fwd__f = _d0_bond7__e*k_plus*math.exp((bond7__e - mu0_B - 2*mu0_A)/(Rg*T))/(Rg*T) - _d1_nu_A__out__e*k_minus*math.exp((nu_C__in__e - 2*mu0_C)/(Rg*T))/(Rg*T)
+    _d1_rxn__fwd__f = _d1_bond7__e*k_plus*math.exp((bond7__e - mu0_B - 2*mu0_A)/(Rg*T))/(Rg*T) - _d1_nu_A__out__e*k_minus*math.exp((nu_C__in__e - 2*mu0_C)/(Rg*T))/(Rg*T)
+    _d2_rxn__fwd__f = _d2_bond7__e*k_plus*math.exp((bond7__e - mu0_B - 2*mu0_A)/(Rg*T))/(Rg*T) - _d2_nu_C__in__e*k_minus*math.exp((nu_C__in__e - 2*mu0_C)/(Rg*T))/(Rg*T)
+    _d0_nu_A__in__f = 2*_d0_rxn__fwd__f
+    _d1_nu_A__in__f = 2*_d1_rxn__fwd__f
+    _d2_nu_A__in__f = 2*_d2_rxn__fwd__f
+    _d0_rxn__rev__f = _d1_nu_A__out__e*k_minus*math.exp((nu_C__in__e - 2*mu0_C)/(Rg*T))/(Rg*T) - _d0_bond7__e*k_plus*math.exp((bond7__e - mu0_B - 2*mu0_A)/(Rg*T))/(Rg*T)
+    _d1_rxn__rev__f = _d1_nu_A__out__e*k_minus*math.exp((nu_C__in__e - 2*mu0_C)/(Rg*T))/(Rg*T) - _d1_bond7__e*k_plus*math.exp((bond7__e - mu0_B - 2*mu0_A)/(Rg*T))/(Rg*T)
+    _d2_rxn__rev__f = _d2_nu_C__in__e*k_minus*math.exp((nu_C__in__e - 2*mu0_C)/(Rg*T))/(Rg*T) - _d2_bond7__e*k_plus*math.exp((bond7__e - mu0_B - 2*mu0_A)/(Rg*T))/(Rg*T)
+    _d0_nu_C__out__f = -2*_d0_rxn__rev__f
+    _d1_nu_C__out__f = -2*_d1_rxn__rev__f
+    _d2_nu_C__out__f = -2*_d2_rxn__rev__f
+    _v = [
+        -_d0_nu_A__in__f, -_d0_rxn__fwd__f, _d0_nu_C__out__f, -_d1_nu_A__in__f, -_d1_rxn__fwd__f, _d1_nu_C__out__f, -_d2_nu_A__in__f, -_d2_rxn__fwd__f,
+        _d2_nu_C__out__f,
+    ]
+    return numpy.array(_v, dtype=float)
+
+
+def jac(t, x, u, p):
+    """∂(dx/dt)/∂x, derived symbolically: dense array 3 × 3."""
+    _J = numpy.zeros(JAC_SHAPE)
+    _J[_JAC_ROWS, _JAC_COLS] = jac_values(t, x, u, p)
     return _J
 
 
@@ -182,7 +223,7 @@ def energies(t, _X, _U, p):
     Rg, T, p_tot, p_std, h_A, s_A, h_B, s_B, h_C, s_C, k_plus = p
     _full = numpy.ones_like(t)
     return {
-        'species': _full * (species__A__q*(h_A - T*s_A + Rg*T*numpy.log(p_tot/p_std)) + species__B__q*(h_B - T*s_B + Rg*T*numpy.log(p_tot/p_std)) + species__C__q*(h_C - T*s_C + Rg*T*numpy.log(p_tot/p_std)) + (1/2)*Rg*T*species__B__q*numpy.log(species__B__q**2/species__A__q**2) + (1/2)*Rg*T*species__C__q*numpy.log(species__C__q**2/species__A__q**2) - 1/2*Rg*T*species__A__q*numpy.log(1 + species__B__q**2/species__A__q**2 + species__C__q**2/species__A__q**2 + 2*species__B__q/species__A__q + 2*species__C__q/species__A__q + 2*species__B__q*species__C__q/species__A__q**2) - 1/2*Rg*T*species__B__q*numpy.log(1 + species__B__q**2/species__A__q**2 + species__C__q**2/species__A__q**2 + 2*species__B__q/species__A__q + 2*species__C__q/species__A__q + 2*species__B__q*species__C__q/species__A__q**2) - 1/2*Rg*T*species__C__q*numpy.log(1 + species__B__q**2/species__A__q**2 + species__C__q**2/species__A__q**2 + 2*species__B__q/species__A__q + 2*species__C__q/species__A__q + 2*species__B__q*species__C__q/species__A__q**2)),
+        'species': _full * (species__A__q*(h_A - T*s_A + Rg*T*numpy.log(p_tot/p_std)) + species__B__q*(h_B - T*s_B + Rg*T*numpy.log(p_tot/p_std)) + species__C__q*(h_C - T*s_C + Rg*T*numpy.log(p_tot/p_std)) + (1/2)*Rg*T*species__B__q*numpy.log(species__B__q**2/species__A__q**2) + (1/2)*Rg*T*species__C__q*numpy.log(species__C__q**2/species__A__q**2) - (1/2)*Rg*T*species__A__q*numpy.log(1 + species__B__q**2/species__A__q**2 + species__C__q**2/species__A__q**2 + 2*species__B__q/species__A__q + 2*species__C__q/species__A__q + 2*species__B__q*species__C__q/species__A__q**2) - (1/2)*Rg*T*species__B__q*numpy.log(1 + species__B__q**2/species__A__q**2 + species__C__q**2/species__A__q**2 + 2*species__B__q/species__A__q + 2*species__C__q/species__A__q + 2*species__B__q*species__C__q/species__A__q**2) - (1/2)*Rg*T*species__C__q*numpy.log(1 + species__B__q**2/species__A__q**2 + species__C__q**2/species__A__q**2 + 2*species__B__q/species__A__q + 2*species__C__q/species__A__q + 2*species__B__q*species__C__q/species__A__q**2)),
     }
 
 
@@ -210,15 +251,56 @@ def powers(t, _X, _U, p):
     }
 
 
-def audit_jac(t, x, u, p):
-    """∂(supplied, dissipated power)/∂x: array (2, n)."""
+AUDIT_JAC_SHAPE = (2, 3)
+AUDIT_JAC_INDPTR = (0, 1, 2, 3)
+AUDIT_JAC_INDICES = (1, 1, 1)
+_AUDIT_JAC_ROWS = numpy.array(AUDIT_JAC_INDICES, dtype=numpy.intp)
+_AUDIT_JAC_COLS = numpy.repeat(numpy.arange(3), numpy.diff(AUDIT_JAC_INDPTR))
+
+
+def audit_jac_values(t, x, u, p):
+    """∂(supplied, dissipated power)/∂x: the nonzero entries in the CSC order of AUDIT_JAC_INDPTR, AUDIT_JAC_INDICES."""
     species__A__q, species__B__q, species__C__q = x
     Rg, T, p_tot, p_std, h_A, s_A, h_B, s_B, h_C, s_C, k_plus = p
-    _A = numpy.zeros((2, 3))
-    _A[1, 0] = (k_plus*math.exp((Rg*T*(-math.log((species__A__q + species__B__q + species__C__q)**2) + math.log(species__A__q**2)) + (1/2)*Rg*T*(-math.log((species__A__q + species__B__q + species__C__q)**2) + math.log(species__B__q**2)))/(Rg*T)) - k_plus*species__C__q**2*math.exp((-h_B - 2*h_A + 2*h_C + T*s_B - 2*T*s_C + 2*T*s_A - Rg*T*math.log(p_tot/p_std))/(Rg*T))/(species__A__q + species__B__q + species__C__q)**2)*(Rg*T*(2/species__A__q - (2*species__A__q + 2*species__B__q + 2*species__C__q)/(species__A__q + species__B__q + species__C__q)**2) - 1/2*Rg*T*(2*species__A__q + 2*species__B__q + 2*species__C__q)/(species__A__q + species__B__q + species__C__q)**2) + (-2*k_plus*species__C__q**2*math.exp((-h_B - 2*h_A + 2*h_C + T*s_B - 2*T*s_C + 2*T*s_A - Rg*T*math.log(p_tot/p_std))/(Rg*T))/(species__A__q + species__B__q + species__C__q)**3 - k_plus*(Rg*T*(2/species__A__q - (2*species__A__q + 2*species__B__q + 2*species__C__q)/(species__A__q + species__B__q + species__C__q)**2) - 1/2*Rg*T*(2*species__A__q + 2*species__B__q + 2*species__C__q)/(species__A__q + species__B__q + species__C__q)**2)*math.exp((Rg*T*(-math.log((species__A__q + species__B__q + species__C__q)**2) + math.log(species__A__q**2)) + (1/2)*Rg*T*(-math.log((species__A__q + species__B__q + species__C__q)**2) + math.log(species__B__q**2)))/(Rg*T))/(Rg*T))*(2*h_C - 2*T*s_C + Rg*T*(-math.log((species__A__q + species__B__q + species__C__q)**2) + math.log(species__C__q**2)) + 2*Rg*T*math.log(p_tot/p_std)) + (2*k_plus*species__C__q**2*math.exp((-h_B - 2*h_A + 2*h_C + T*s_B - 2*T*s_C + 2*T*s_A - Rg*T*math.log(p_tot/p_std))/(Rg*T))/(species__A__q + species__B__q + species__C__q)**3 + k_plus*(Rg*T*(2/species__A__q - (2*species__A__q + 2*species__B__q + 2*species__C__q)/(species__A__q + species__B__q + species__C__q)**2) - 1/2*Rg*T*(2*species__A__q + 2*species__B__q + 2*species__C__q)/(species__A__q + species__B__q + species__C__q)**2)*math.exp((Rg*T*(-math.log((species__A__q + species__B__q + species__C__q)**2) + math.log(species__A__q**2)) + (1/2)*Rg*T*(-math.log((species__A__q + species__B__q + species__C__q)**2) + math.log(species__B__q**2)))/(Rg*T))/(Rg*T))*(h_B + 2*h_A - T*s_B - 2*T*s_A + Rg*T*(-math.log((species__A__q + species__B__q + species__C__q)**2) + math.log(species__A__q**2)) + (1/2)*Rg*T*(-math.log((species__A__q + species__B__q + species__C__q)**2) + math.log(species__B__q**2)) + 3*Rg*T*math.log(p_tot/p_std)) - Rg*T*(-k_plus*math.exp((Rg*T*(-math.log((species__A__q + species__B__q + species__C__q)**2) + math.log(species__A__q**2)) + (1/2)*Rg*T*(-math.log((species__A__q + species__B__q + species__C__q)**2) + math.log(species__B__q**2)))/(Rg*T)) + k_plus*species__C__q**2*math.exp((-h_B - 2*h_A + 2*h_C + T*s_B - 2*T*s_C + 2*T*s_A - Rg*T*math.log(p_tot/p_std))/(Rg*T))/(species__A__q + species__B__q + species__C__q)**2)*(2*species__A__q + 2*species__B__q + 2*species__C__q)/(species__A__q + species__B__q + species__C__q)**2
-    _A[1, 1] = (k_plus*math.exp((Rg*T*(-math.log((species__A__q + species__B__q + species__C__q)**2) + math.log(species__A__q**2)) + (1/2)*Rg*T*(-math.log((species__A__q + species__B__q + species__C__q)**2) + math.log(species__B__q**2)))/(Rg*T)) - k_plus*species__C__q**2*math.exp((-h_B - 2*h_A + 2*h_C + T*s_B - 2*T*s_C + 2*T*s_A - Rg*T*math.log(p_tot/p_std))/(Rg*T))/(species__A__q + species__B__q + species__C__q)**2)*((1/2)*Rg*T*(2/species__B__q - (2*species__A__q + 2*species__B__q + 2*species__C__q)/(species__A__q + species__B__q + species__C__q)**2) - Rg*T*(2*species__A__q + 2*species__B__q + 2*species__C__q)/(species__A__q + species__B__q + species__C__q)**2) + (-2*k_plus*species__C__q**2*math.exp((-h_B - 2*h_A + 2*h_C + T*s_B - 2*T*s_C + 2*T*s_A - Rg*T*math.log(p_tot/p_std))/(Rg*T))/(species__A__q + species__B__q + species__C__q)**3 - k_plus*((1/2)*Rg*T*(2/species__B__q - (2*species__A__q + 2*species__B__q + 2*species__C__q)/(species__A__q + species__B__q + species__C__q)**2) - Rg*T*(2*species__A__q + 2*species__B__q + 2*species__C__q)/(species__A__q + species__B__q + species__C__q)**2)*math.exp((Rg*T*(-math.log((species__A__q + species__B__q + species__C__q)**2) + math.log(species__A__q**2)) + (1/2)*Rg*T*(-math.log((species__A__q + species__B__q + species__C__q)**2) + math.log(species__B__q**2)))/(Rg*T))/(Rg*T))*(2*h_C - 2*T*s_C + Rg*T*(-math.log((species__A__q + species__B__q + species__C__q)**2) + math.log(species__C__q**2)) + 2*Rg*T*math.log(p_tot/p_std)) + (2*k_plus*species__C__q**2*math.exp((-h_B - 2*h_A + 2*h_C + T*s_B - 2*T*s_C + 2*T*s_A - Rg*T*math.log(p_tot/p_std))/(Rg*T))/(species__A__q + species__B__q + species__C__q)**3 + k_plus*((1/2)*Rg*T*(2/species__B__q - (2*species__A__q + 2*species__B__q + 2*species__C__q)/(species__A__q + species__B__q + species__C__q)**2) - Rg*T*(2*species__A__q + 2*species__B__q + 2*species__C__q)/(species__A__q + species__B__q + species__C__q)**2)*math.exp((Rg*T*(-math.log((species__A__q + species__B__q + species__C__q)**2) + math.log(species__A__q**2)) + (1/2)*Rg*T*(-math.log((species__A__q + species__B__q + species__C__q)**2) + math.log(species__B__q**2)))/(Rg*T))/(Rg*T))*(h_B + 2*h_A - T*s_B - 2*T*s_A + Rg*T*(-math.log((species__A__q + species__B__q + species__C__q)**2) + math.log(species__A__q**2)) + (1/2)*Rg*T*(-math.log((species__A__q + species__B__q + species__C__q)**2) + math.log(species__B__q**2)) + 3*Rg*T*math.log(p_tot/p_std)) - Rg*T*(-k_plus*math.exp((Rg*T*(-math.log((species__A__q + species__B__q + species__C__q)**2) + math.log(species__A__q**2)) + (1/2)*Rg*T*(-math.log((species__A__q + species__B__q + species__C__q)**2) + math.log(species__B__q**2)))/(Rg*T)) + k_plus*species__C__q**2*math.exp((-h_B - 2*h_A + 2*h_C + T*s_B - 2*T*s_C + 2*T*s_A - Rg*T*math.log(p_tot/p_std))/(Rg*T))/(species__A__q + species__B__q + species__C__q)**2)*(2*species__A__q + 2*species__B__q + 2*species__C__q)/(species__A__q + species__B__q + species__C__q)**2
-    _A[1, 2] = (-2*k_plus*species__C__q*math.exp((-h_B - 2*h_A + 2*h_C + T*s_B - 2*T*s_C + 2*T*s_A - Rg*T*math.log(p_tot/p_std))/(Rg*T))/(species__A__q + species__B__q + species__C__q)**2 + 2*k_plus*species__C__q**2*math.exp((-h_B - 2*h_A + 2*h_C + T*s_B - 2*T*s_C + 2*T*s_A - Rg*T*math.log(p_tot/p_std))/(Rg*T))/(species__A__q + species__B__q + species__C__q)**3 - 3/2*k_plus*(2*species__A__q + 2*species__B__q + 2*species__C__q)*math.exp((Rg*T*(-math.log((species__A__q + species__B__q + species__C__q)**2) + math.log(species__A__q**2)) + (1/2)*Rg*T*(-math.log((species__A__q + species__B__q + species__C__q)**2) + math.log(species__B__q**2)))/(Rg*T))/(species__A__q + species__B__q + species__C__q)**2)*(h_B + 2*h_A - T*s_B - 2*T*s_A + Rg*T*(-math.log((species__A__q + species__B__q + species__C__q)**2) + math.log(species__A__q**2)) + (1/2)*Rg*T*(-math.log((species__A__q + species__B__q + species__C__q)**2) + math.log(species__B__q**2)) + 3*Rg*T*math.log(p_tot/p_std)) + (-2*k_plus*species__C__q**2*math.exp((-h_B - 2*h_A + 2*h_C + T*s_B - 2*T*s_C + 2*T*s_A - Rg*T*math.log(p_tot/p_std))/(Rg*T))/(species__A__q + species__B__q + species__C__q)**3 + 2*k_plus*species__C__q*math.exp((-h_B - 2*h_A + 2*h_C + T*s_B - 2*T*s_C + 2*T*s_A - Rg*T*math.log(p_tot/p_std))/(Rg*T))/(species__A__q + species__B__q + species__C__q)**2 + (3/2)*k_plus*(2*species__A__q + 2*species__B__q + 2*species__C__q)*math.exp((Rg*T*(-math.log((species__A__q + species__B__q + species__C__q)**2) + math.log(species__A__q**2)) + (1/2)*Rg*T*(-math.log((species__A__q + species__B__q + species__C__q)**2) + math.log(species__B__q**2)))/(Rg*T))/(species__A__q + species__B__q + species__C__q)**2)*(2*h_C - 2*T*s_C + Rg*T*(-math.log((species__A__q + species__B__q + species__C__q)**2) + math.log(species__C__q**2)) + 2*Rg*T*math.log(p_tot/p_std)) + Rg*T*(2/species__C__q - (2*species__A__q + 2*species__B__q + 2*species__C__q)/(species__A__q + species__B__q + species__C__q)**2)*(-k_plus*math.exp((Rg*T*(-math.log((species__A__q + species__B__q + species__C__q)**2) + math.log(species__A__q**2)) + (1/2)*Rg*T*(-math.log((species__A__q + species__B__q + species__C__q)**2) + math.log(species__B__q**2)))/(Rg*T)) + k_plus*species__C__q**2*math.exp((-h_B - 2*h_A + 2*h_C + T*s_B - 2*T*s_C + 2*T*s_A - Rg*T*math.log(p_tot/p_std))/(Rg*T))/(species__A__q + species__B__q + species__C__q)**2) - 3/2*Rg*T*(k_plus*math.exp((Rg*T*(-math.log((species__A__q + species__B__q + species__C__q)**2) + math.log(species__A__q**2)) + (1/2)*Rg*T*(-math.log((species__A__q + species__B__q + species__C__q)**2) + math.log(species__B__q**2)))/(Rg*T)) - k_plus*species__C__q**2*math.exp((-h_B - 2*h_A + 2*h_C + T*s_B - 2*T*s_C + 2*T*s_A - Rg*T*math.log(p_tot/p_std))/(Rg*T))/(species__A__q + species__B__q + species__C__q)**2)*(2*species__A__q + 2*species__B__q + 2*species__C__q)/(species__A__q + species__B__q + species__C__q)**2
-    return _A
+    mu0_A = h_A - T*s_A + Rg*T*math.log(p_tot/p_std)
+    species__A__e = mu0_A + (1/2)*Rg*T*(-math.log((species__A__q + species__B__q + species__C__q)**2) + math.log(species__A__q**2))
+    _d0_species__A__e = (1/2)*Rg*T*(2/species__A__q - (2*species__A__q + 2*species__B__q + 2*species__C__q)/(species__A__q + species__B__q + species__C__q)**2)
+    _d1_species__A__e = -(1/2)*Rg*T*(2*species__A__q + 2*species__B__q + 2*species__C__q)/(species__A__q + species__B__q + species__C__q)**2
+    mu0_B = h_B - T*s_B + Rg*T*math.log(p_tot/p_std)
+    species__B__e = mu0_B + (1/2)*Rg*T*(-math.log((species__A__q + species__B__q + species__C__q)**2) + math.log(species__B__q**2))
+    _d1_species__B__e = (1/2)*Rg*T*(2/species__B__q - (2*species__A__q + 2*species__B__q + 2*species__C__q)/(species__A__q + species__B__q + species__C__q)**2)
+    mu0_C = h_C - T*s_C + Rg*T*math.log(p_tot/p_std)
+    species__C__e = mu0_C + (1/2)*Rg*T*(-math.log((species__A__q + species__B__q + species__C__q)**2) + math.log(species__C__q**2))
+    _d2_species__C__e = (1/2)*Rg*T*(2/species__C__q - (2*species__A__q + 2*species__B__q + 2*species__C__q)/(species__A__q + species__B__q + species__C__q)**2)
+    nu_A__out__e = 2*species__A__e
+    _d0_nu_A__out__e = 2*_d0_species__A__e
+    _d1_nu_A__out__e = 2*_d1_species__A__e
+    bond7__e = nu_A__out__e + species__B__e
+    _d0_bond7__e = _d0_nu_A__out__e + _d1_species__A__e
+    _d1_bond7__e = _d1_nu_A__out__e + _d1_species__B__e
+    _d2_bond7__e = _d1_nu_A__out__e + _d1_species__A__e
+    nu_C__in__e = 2*species__C__e
+    _d2_nu_C__in__e = 2*_d2_species__C__e
+    k_minus = k_plus*math.exp((-mu0_B - 2*mu0_A + 2*mu0_C)/(Rg*T))
+    rxn__fwd__f = k_plus*math.exp((bond7__e - mu0_B - 2*mu0_A)/(Rg*T)) - k_minus*math.exp((nu_C__in__e - 2*mu0_C)/(Rg*T))
+    _d0_rxn__fwd__f = _d0_bond7__e*k_plus*math.exp((bond7__e - mu0_B - 2*mu0_A)/(Rg*T))/(Rg*T) - _d1_nu_A__out__e*k_minus*math.exp((nu_C__in__e - 2*mu0_C)/(Rg*T))/(Rg*T)
+    _d1_rxn__fwd__f = _d1_bond7__e*k_plus*math.exp((bond7__e - mu0_B - 2*mu0_A)/(Rg*T))/(Rg*T) - _d1_nu_A__out__e*k_minus*math.exp((nu_C__in__e - 2*mu0_C)/(Rg*T))/(Rg*T)
+    _d2_rxn__fwd__f = _d2_bond7__e*k_plus*math.exp((bond7__e - mu0_B - 2*mu0_A)/(Rg*T))/(Rg*T) - _d2_nu_C__in__e*k_minus*math.exp((nu_C__in__e - 2*mu0_C)/(Rg*T))/(Rg*T)
+    rxn__rev__f = k_minus*math.exp((nu_C__in__e - 2*mu0_C)/(Rg*T)) - k_plus*math.exp((bond7__e - mu0_B - 2*mu0_A)/(Rg*T))
+    _d0_rxn__rev__f = _d1_nu_A__out__e*k_minus*math.exp((nu_C__in__e - 2*mu0_C)/(Rg*T))/(Rg*T) - _d0_bond7__e*k_plus*math.exp((bond7__e - mu0_B - 2*mu0_A)/(Rg*T))/(Rg*T)
+    _d1_rxn__rev__f = _d1_nu_A__out__e*k_minus*math.exp((nu_C__in__e - 2*mu0_C)/(Rg*T))/(Rg*T) - _d1_bond7__e*k_plus*math.exp((bond7__e - mu0_B - 2*mu0_A)/(Rg*T))/(Rg*T)
+    _d2_rxn__rev__f = _d2_nu_C__in__e*k_minus*math.exp((nu_C__in__e - 2*mu0_C)/(Rg*T))/(Rg*T) - _d2_bond7__e*k_plus*math.exp((bond7__e - mu0_B - 2*mu0_A)/(Rg*T))/(Rg*T)
+    _v = [
+        _d0_bond7__e*rxn__fwd__f + _d0_rxn__fwd__f*bond7__e + _d0_rxn__rev__f*nu_C__in__e + _d1_nu_A__out__e*rxn__rev__f, _d1_bond7__e*rxn__fwd__f + _d1_nu_A__out__e*rxn__rev__f + _d1_rxn__fwd__f*bond7__e + _d1_rxn__rev__f*nu_C__in__e, _d2_bond7__e*rxn__fwd__f + _d2_nu_C__in__e*rxn__rev__f + _d2_rxn__fwd__f*bond7__e + _d2_rxn__rev__f*nu_C__in__e,
+    ]
+    return numpy.array(_v, dtype=float)
+
+
+def audit_jac(t, x, u, p):
+    """∂(supplied, dissipated power)/∂x: dense array 2 × 3."""
+    _J = numpy.zeros(AUDIT_JAC_SHAPE)
+    _J[_AUDIT_JAC_ROWS, _AUDIT_JAC_COLS] = audit_jac_values(t, x, u, p)
+    return _J
 
 
 def audit_powers(t, x, u, p):

@@ -8,6 +8,7 @@
 #
 #     dx/dt = rhs(t, x, u, p)      state derivatives
 #     jac(t, x, u, p)              ∂rhs/∂x (dense, n × n)
+#     jac_values(t, x, u, p)       ∂rhs/∂x, nonzero entries in the CSC pattern JAC_INDPTR, JAC_INDICES
 #     signals(t, X, U, p)          every effort and flow over a time grid (X: n × m)
 #
 # State vector x:
@@ -95,7 +96,7 @@ def rhs(t, x, u, p):
     body__f = body__p/(m_w + (1/4)*m_c)
     drag__e = body__f*c_aero*abs(body__f)
     wheel__f = wheel__p/J_w
-    slip = (body__f - r_w*wheel__f)*((1/body__f) if (body__f > v_eps) else (1/v_eps))
+    slip = (body__f - r_w*wheel__f)*(((1/body__f) if (body__f > v_eps) else (1/v_eps)))
     mu = (C1*(1 - math.exp(-C2*abs(slip))) - C3*abs(slip))*_sign(slip)
     tyre__e = g*mu*(m_w + (1/4)*m_c)
     b1__e = -drag__e - tyre__e
@@ -105,7 +106,7 @@ def rhs(t, x, u, p):
     cvt__out__f = gear__out__f*i_cvt
     gen__out__e = K_m*cvt__out__f
     battery__e = battery__q/C_b
-    sw_c__in__e = V_main*((0) if (F_bf > 0) else (mu_drive))
+    sw_c__in__e = V_main*(((0) if (F_bf > 0) else (mu_drive)))
     b13__f = (gen__out__e - sw_c__in__e - battery__e*mu_sb)/(R_a + R_esr*mu_sb**2)
     b15__f = mu_sb*(gen__out__e - sw_c__in__e - battery__e*mu_sb)/(R_a + R_esr*mu_sb**2)
     gen__in__e = K_m*b13__f
@@ -115,20 +116,59 @@ def rhs(t, x, u, p):
     return numpy.array([b1__e, b7__e, b15__f, body__f])
 
 
-def jac(t, x, u, p):
-    """Jacobian ∂(dx/dt)/∂x, derived symbolically."""
+JAC_SHAPE = (4, 4)
+JAC_INDPTR = (0, 3, 6, 8, 8)
+JAC_INDICES = (0, 1, 3, 0, 1, 2, 1, 2)
+_JAC_ROWS = numpy.array(JAC_INDICES, dtype=numpy.intp)
+_JAC_COLS = numpy.repeat(numpy.arange(4), numpy.diff(JAC_INDPTR))
+
+
+def jac_values(t, x, u, p):
+    """∂(dx/dt)/∂x, derived symbolically: the nonzero entries in the CSC order of JAC_INDPTR, JAC_INDICES."""
     body__p, wheel__p, _, _ = x
     _, i_cvt, mu_sb, tau_f, _, _, _ = u
     m_w, m_c, g, J_w, r_w, c_aero, C1, C2, C3, v_eps, w_eps, _, G, _, _, _, _, K_m, R_a, _, C_b, _, R_esr, _, _, _, _ = p
-    _J = numpy.zeros((4, 4))
-    _J[0, 0] = -c_aero*abs(body__p/(m_w + (1/4)*m_c))/(m_w + (1/4)*m_c) - body__p*c_aero*_sign(body__p/(m_w + (1/4)*m_c))/(m_w + (1/4)*m_c)**2 - g*(m_w + (1/4)*m_c)*(-C3*((((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))/(m_w + (1/4)*m_c) + (body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*((-(m_w + (1/4)*m_c)/body__p**2) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (0)))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))) + C1*C2*((((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))/(m_w + (1/4)*m_c) + (body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*((-(m_w + (1/4)*m_c)/body__p**2) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (0)))*math.exp(-C2*abs((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))
-    _J[0, 1] = -g*(m_w + (1/4)*m_c)*(C3*r_w*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))/J_w - C1*C2*r_w*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))*math.exp(-C2*abs((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))/J_w)*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))
-    _J[1, 0] = g*r_w*(m_w + (1/4)*m_c)*(-C3*((((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))/(m_w + (1/4)*m_c) + (body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*((-(m_w + (1/4)*m_c)/body__p**2) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (0)))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))) + C1*C2*((((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))/(m_w + (1/4)*m_c) + (body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*((-(m_w + (1/4)*m_c)/body__p**2) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (0)))*math.exp(-C2*abs((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))
-    _J[1, 1] = -tau_f/(J_w*math.sqrt(w_eps**2 + wheel__p**2/J_w**2)) + tau_f*wheel__p**2/(J_w**3*(w_eps**2 + wheel__p**2/J_w**2)**(3/2)) + g*r_w*(m_w + (1/4)*m_c)*(C3*r_w*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))/J_w - C1*C2*r_w*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))*math.exp(-C2*abs((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))/J_w)*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))) - G**2*K_m**2*i_cvt**2/(J_w*(R_a + R_esr*mu_sb**2))
-    _J[1, 2] = G*K_m*i_cvt*mu_sb/(C_b*(R_a + R_esr*mu_sb**2))
-    _J[2, 1] = G*K_m*i_cvt*mu_sb/(J_w*(R_a + R_esr*mu_sb**2))
-    _J[2, 2] = -mu_sb**2/(C_b*(R_a + R_esr*mu_sb**2))
-    _J[3, 0] = 1/(m_w + (1/4)*m_c)
+    body__f = body__p/(m_w + (1/4)*m_c)
+    _d0_body__f = 1/(m_w + (1/4)*m_c)
+    _d0_drag__e = _d0_body__f*(c_aero*abs(body__f) + body__f*c_aero*_sign(body__f))
+    wheel__f = wheel__p/J_w
+    _d1_wheel__f = 1/J_w
+    slip = (body__f - r_w*wheel__f)*(((1/body__f) if (body__f > v_eps) else (1/v_eps)))
+    _d0_slip = _d0_body__f*((body__f - r_w*wheel__f)*(((-1/body__f**2) if (body__f > v_eps) else (0))) + ((1/body__f) if (body__f > v_eps) else (1/v_eps)))
+    _d1_slip = -_d1_wheel__f*r_w*(((1/body__f) if (body__f > v_eps) else (1/v_eps)))
+    _d0_mu = _d0_slip*(-C3*_sign(slip) + C1*C2*math.exp(-C2*abs(slip))*_sign(slip))*_sign(slip)
+    _d1_mu = _d1_slip*(-C3*_sign(slip) + C1*C2*math.exp(-C2*abs(slip))*_sign(slip))*_sign(slip)
+    _d0_tyre__e = _d0_mu*g*(m_w + (1/4)*m_c)
+    _d1_tyre__e = _d1_mu*g*(m_w + (1/4)*m_c)
+    _d0_b1__e = -_d0_drag__e - _d0_tyre__e
+    _d0_rw__out__e = _d0_tyre__e*r_w
+    _d1_rw__out__e = _d1_tyre__e*r_w
+    _d1_brake__e = _d1_wheel__f*(tau_f/math.sqrt(w_eps**2 + wheel__f**2) - tau_f*wheel__f**2/(w_eps**2 + wheel__f**2)**(3/2))
+    _d1_gear__out__f = G*_d1_wheel__f
+    _d1_cvt__out__f = _d1_gear__out__f*i_cvt
+    _d1_gen__out__e = K_m*_d1_cvt__out__f
+    _d2_battery__e = 1/C_b
+    _d1_winding__f = _d1_gen__out__e/(R_a + R_esr*mu_sb**2)
+    _d2_winding__f = -_d2_battery__e*mu_sb/(R_a + R_esr*mu_sb**2)
+    _d1_b15__f = _d1_gen__out__e*mu_sb/(R_a + R_esr*mu_sb**2)
+    _d2_b15__f = -_d2_battery__e*mu_sb**2/(R_a + R_esr*mu_sb**2)
+    _d1_gen__in__e = K_m*_d1_winding__f
+    _d2_gen__in__e = K_m*_d2_winding__f
+    _d1_cvt__in__e = _d1_gen__in__e*i_cvt
+    _d2_cvt__in__e = _d2_gen__in__e*i_cvt
+    _d1_gear__in__e = G*_d1_cvt__in__e
+    _d2_gear__in__e = G*_d2_cvt__in__e
+    _d1_b7__e = _d1_rw__out__e - _d1_brake__e - _d1_gear__in__e
+    _v = [
+        _d0_b1__e, _d0_rw__out__e, _d0_body__f, -_d1_tyre__e, _d1_b7__e, _d1_b15__f, -_d2_gear__in__e, _d2_b15__f,
+    ]
+    return numpy.array(_v, dtype=float)
+
+
+def jac(t, x, u, p):
+    """∂(dx/dt)/∂x, derived symbolically: dense array 4 × 4."""
+    _J = numpy.zeros(JAC_SHAPE)
+    _J[_JAC_ROWS, _JAC_COLS] = jac_values(t, x, u, p)
     return _J
 
 
@@ -147,7 +187,7 @@ def signals(t, _X, _U, p):
     body__f = body__p/(m_w + (1/4)*m_c)
     drag__e = body__f*c_aero*abs(body__f)
     wheel__f = wheel__p/J_w
-    slip = (body__f - r_w*wheel__f)*numpy.select([numpy.greater(body__f, v_eps),True], [body__f**(-1.0),v_eps**(-1.0)], default=numpy.nan)
+    slip = (body__f - r_w*wheel__f)*(numpy.select([numpy.greater(body__f, v_eps),True], [1/body__f,1/v_eps], default=numpy.nan))
     mu = (C1*(1 - numpy.exp(-C2*abs(slip))) - C3*abs(slip))*numpy.sign(slip)
     tyre__e = g*mu*(m_w + (1/4)*m_c)
     b1__e = -drag__e - tyre__e
@@ -159,7 +199,7 @@ def signals(t, _X, _U, p):
     cvt__out__f = gear__out__f*i_cvt
     gen__out__e = K_m*cvt__out__f
     battery__e = battery__q/C_b
-    sw_c__in__e = V_main*numpy.select([numpy.greater(F_bf, 0),True], [0,mu_drive], default=numpy.nan)
+    sw_c__in__e = V_main*(numpy.select([numpy.greater(F_bf, 0),True], [0,mu_drive], default=numpy.nan))
     b14__f = (gen__out__e - sw_c__in__e - battery__e*mu_sb)/(R_a + R_esr*mu_sb**2)
     b13__e = R_a*(gen__out__e - sw_c__in__e - battery__e*mu_sb)/(R_a + R_esr*mu_sb**2)
     winding__f = (gen__out__e - sw_c__in__e - battery__e*mu_sb)/(R_a + R_esr*mu_sb**2)
@@ -180,16 +220,16 @@ def signals(t, _X, _U, p):
     cvt__in__e = gen__in__e*i_cvt
     gear__in__e = G*cvt__in__e
     b7__e = rw__out__e - brake__e - gear__in__e
-    sw_c__out__f = b13__f*numpy.select([numpy.greater(F_bf, 0),True], [0,mu_drive], default=numpy.nan)
+    sw_c__out__f = b13__f*(numpy.select([numpy.greater(F_bf, 0),True], [0,mu_drive], default=numpy.nan))
     SOC = battery__q/(C_b*V_rated)
     V_c = battery__q/C_b
     W = functools.reduce(numpy.minimum, [1, functools.reduce(numpy.maximum, [0, (SOC_full - SOC)/(SOC_full - SOC_knee)])])
-    i_new = numpy.select([numpy.greater(F_bf, 0),True], [functools.reduce(numpy.minimum, [i_max, functools.reduce(numpy.maximum, [i_min, omega_m*r_w/(G*functools.reduce(numpy.maximum, [body__f, v_eps]))])]),i_drive], default=numpy.nan)
+    i_new = numpy.select([numpy.greater(F_bf, 0),True], [functools.reduce(numpy.minimum, [i_max, functools.reduce(numpy.maximum, [i_min, omega_m*r_w/(G*(functools.reduce(numpy.maximum, [body__f, v_eps])))])]),i_drive], default=numpy.nan)
     F_reg = G*T_reg*W*i_new/r_w
     T_cmd = functools.reduce(numpy.minimum, [T_reg*W, F_bf*r_w/(G*i_new)])
     w_gen_new = G*i_new*wheel__f
     X_cmd = functools.reduce(numpy.maximum, [0, K_m*w_gen_new - R_a*T_cmd/K_m])
-    d_new = 2*X_cmd/(numpy.sqrt(V_c**2 + 4*R_esr*X_cmd*functools.reduce(numpy.maximum, [0, T_cmd])/K_m) + abs(V_c))
+    d_new = 2*X_cmd/(numpy.sqrt(V_c**2 + 4*R_esr*X_cmd*(functools.reduce(numpy.maximum, [0, T_cmd]))/K_m) + abs(V_c))
     tau_f_new = functools.reduce(numpy.maximum, [0, F_bf*r_w - G*T_reg*W*i_new, F_bf*r_w - G*i_new*w_gen_new*K_m**2/R_a])
     T_w_reg = G*K_m*i_cvt*winding__f
     _out = {}
@@ -320,7 +360,7 @@ def powers(t, _X, _U, p):
     body__f = body__p/(m_w + (1/4)*m_c)
     drag__e = body__f*c_aero*abs(body__f)
     wheel__f = wheel__p/J_w
-    slip = (body__f - r_w*wheel__f)*numpy.select([numpy.greater(body__f, v_eps),True], [body__f**(-1.0),v_eps**(-1.0)], default=numpy.nan)
+    slip = (body__f - r_w*wheel__f)*(numpy.select([numpy.greater(body__f, v_eps),True], [1/body__f,1/v_eps], default=numpy.nan))
     mu = (C1*(1 - numpy.exp(-C2*abs(slip))) - C3*abs(slip))*numpy.sign(slip)
     tyre__e = g*mu*(m_w + (1/4)*m_c)
     rw__in__f = r_w*wheel__f
@@ -330,13 +370,13 @@ def powers(t, _X, _U, p):
     cvt__out__f = gear__out__f*i_cvt
     gen__out__e = K_m*cvt__out__f
     battery__e = battery__q/C_b
-    sw_c__in__e = V_main*numpy.select([numpy.greater(F_bf, 0),True], [0,mu_drive], default=numpy.nan)
+    sw_c__in__e = V_main*(numpy.select([numpy.greater(F_bf, 0),True], [0,mu_drive], default=numpy.nan))
     winding__f = (gen__out__e - sw_c__in__e - battery__e*mu_sb)/(R_a + R_esr*mu_sb**2)
     winding__e = R_a*(gen__out__e - sw_c__in__e - battery__e*mu_sb)/(R_a + R_esr*mu_sb**2)
     b13__f = (gen__out__e - sw_c__in__e - battery__e*mu_sb)/(R_a + R_esr*mu_sb**2)
     esr__e = R_esr*mu_sb*(gen__out__e - sw_c__in__e - battery__e*mu_sb)/(R_a + R_esr*mu_sb**2)
     esr__f = mu_sb*(gen__out__e - sw_c__in__e - battery__e*mu_sb)/(R_a + R_esr*mu_sb**2)
-    sw_c__out__f = b13__f*numpy.select([numpy.greater(F_bf, 0),True], [0,mu_drive], default=numpy.nan)
+    sw_c__out__f = b13__f*(numpy.select([numpy.greater(F_bf, 0),True], [0,mu_drive], default=numpy.nan))
     return {
         'main': _full * (-V_main*sw_c__out__f),
         'drag': _full * (body__f*drag__e),
@@ -347,18 +387,72 @@ def powers(t, _X, _U, p):
     }
 
 
-def audit_jac(t, x, u, p):
-    """∂(supplied, dissipated power)/∂x: array (2, n)."""
+AUDIT_JAC_SHAPE = (2, 4)
+AUDIT_JAC_INDPTR = (0, 1, 3, 5, 5)
+AUDIT_JAC_INDICES = (1, 0, 1, 0, 1)
+_AUDIT_JAC_ROWS = numpy.array(AUDIT_JAC_INDICES, dtype=numpy.intp)
+_AUDIT_JAC_COLS = numpy.repeat(numpy.arange(4), numpy.diff(AUDIT_JAC_INDPTR))
+
+
+def audit_jac_values(t, x, u, p):
+    """∂(supplied, dissipated power)/∂x: the nonzero entries in the CSC order of AUDIT_JAC_INDPTR, AUDIT_JAC_INDICES."""
     body__p, wheel__p, battery__q, _ = x
     F_bf, i_cvt, mu_sb, tau_f, _, _, _ = u
     m_w, m_c, g, J_w, r_w, c_aero, C1, C2, C3, v_eps, w_eps, _, G, _, _, _, _, K_m, R_a, _, C_b, _, R_esr, _, _, V_main, mu_drive = p
-    _A = numpy.zeros((2, 4))
-    _A[0, 1] = -G*K_m*V_main*i_cvt*((0) if (F_bf > 0) else (mu_drive))/(J_w*(R_a + R_esr*mu_sb**2))
-    _A[0, 2] = V_main*mu_sb*((0) if (F_bf > 0) else (mu_drive))/(C_b*(R_a + R_esr*mu_sb**2))
-    _A[1, 0] = g*(C1*(1 - math.exp(-C2*abs((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))) - C3*abs((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))) + c_aero*body__p**2*_sign(body__p/(m_w + (1/4)*m_c))/(m_w + (1/4)*m_c)**3 + 2*body__p*c_aero*abs(body__p/(m_w + (1/4)*m_c))/(m_w + (1/4)*m_c)**2 + g*(m_w + (1/4)*m_c)*(body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(-C3*((((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))/(m_w + (1/4)*m_c) + (body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*((-(m_w + (1/4)*m_c)/body__p**2) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (0)))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))) + C1*C2*((((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))/(m_w + (1/4)*m_c) + (body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*((-(m_w + (1/4)*m_c)/body__p**2) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (0)))*math.exp(-C2*abs((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))
-    _A[1, 1] = -tau_f*wheel__p**3/(J_w**4*(w_eps**2 + wheel__p**2/J_w**2)**(3/2)) + 2*tau_f*wheel__p/(J_w**2*math.sqrt(w_eps**2 + wheel__p**2/J_w**2)) + g*(m_w + (1/4)*m_c)*(body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(C3*r_w*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))/J_w - C1*C2*r_w*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))*math.exp(-C2*abs((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))/J_w)*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))) - g*r_w*(m_w + (1/4)*m_c)*(C1*(1 - math.exp(-C2*abs((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))) - C3*abs((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))/J_w + G*K_m*R_a*i_cvt*(-2*V_main*((0) if (F_bf > 0) else (mu_drive)) - 2*battery__q*mu_sb/C_b + 2*G*K_m*i_cvt*wheel__p/J_w)/(J_w*(R_a + R_esr*mu_sb**2)**2) + G*K_m*R_esr*i_cvt*mu_sb**2*(-2*V_main*((0) if (F_bf > 0) else (mu_drive)) - 2*battery__q*mu_sb/C_b + 2*G*K_m*i_cvt*wheel__p/J_w)/(J_w*(R_a + R_esr*mu_sb**2)**2)
-    _A[1, 2] = -R_a*mu_sb*(-2*V_main*((0) if (F_bf > 0) else (mu_drive)) - 2*battery__q*mu_sb/C_b + 2*G*K_m*i_cvt*wheel__p/J_w)/(C_b*(R_a + R_esr*mu_sb**2)**2) - R_esr*mu_sb**3*(-2*V_main*((0) if (F_bf > 0) else (mu_drive)) - 2*battery__q*mu_sb/C_b + 2*G*K_m*i_cvt*wheel__p/J_w)/(C_b*(R_a + R_esr*mu_sb**2)**2)
-    return _A
+    body__f = body__p/(m_w + (1/4)*m_c)
+    _d0_body__f = 1/(m_w + (1/4)*m_c)
+    drag__e = body__f*c_aero*abs(body__f)
+    _d0_drag__e = _d0_body__f*(c_aero*abs(body__f) + body__f*c_aero*_sign(body__f))
+    wheel__f = wheel__p/J_w
+    _d1_wheel__f = 1/J_w
+    slip = (body__f - r_w*wheel__f)*(((1/body__f) if (body__f > v_eps) else (1/v_eps)))
+    _d0_slip = _d0_body__f*((body__f - r_w*wheel__f)*(((-1/body__f**2) if (body__f > v_eps) else (0))) + ((1/body__f) if (body__f > v_eps) else (1/v_eps)))
+    _d1_slip = -_d1_wheel__f*r_w*(((1/body__f) if (body__f > v_eps) else (1/v_eps)))
+    mu = (C1*(1 - math.exp(-C2*abs(slip))) - C3*abs(slip))*_sign(slip)
+    _d0_mu = _d0_slip*(-C3*_sign(slip) + C1*C2*math.exp(-C2*abs(slip))*_sign(slip))*_sign(slip)
+    _d1_mu = _d1_slip*(-C3*_sign(slip) + C1*C2*math.exp(-C2*abs(slip))*_sign(slip))*_sign(slip)
+    tyre__e = g*mu*(m_w + (1/4)*m_c)
+    _d0_tyre__e = _d0_mu*g*(m_w + (1/4)*m_c)
+    _d1_tyre__e = _d1_mu*g*(m_w + (1/4)*m_c)
+    rw__in__f = r_w*wheel__f
+    _d1_rw__in__f = _d1_wheel__f*r_w
+    b4__f = body__f - rw__in__f
+    brake__e = tau_f*wheel__f/math.sqrt(w_eps**2 + wheel__f**2)
+    _d1_brake__e = _d1_wheel__f*(tau_f/math.sqrt(w_eps**2 + wheel__f**2) - tau_f*wheel__f**2/(w_eps**2 + wheel__f**2)**(3/2))
+    gear__out__f = G*wheel__f
+    _d1_gear__out__f = G*_d1_wheel__f
+    cvt__out__f = gear__out__f*i_cvt
+    _d1_cvt__out__f = _d1_gear__out__f*i_cvt
+    gen__out__e = K_m*cvt__out__f
+    _d1_gen__out__e = K_m*_d1_cvt__out__f
+    battery__e = battery__q/C_b
+    _d2_battery__e = 1/C_b
+    sw_c__in__e = V_main*(((0) if (F_bf > 0) else (mu_drive)))
+    winding__f = (gen__out__e - sw_c__in__e - battery__e*mu_sb)/(R_a + R_esr*mu_sb**2)
+    _d1_winding__f = _d1_gen__out__e/(R_a + R_esr*mu_sb**2)
+    _d2_winding__f = -_d2_battery__e*mu_sb/(R_a + R_esr*mu_sb**2)
+    winding__e = R_a*(gen__out__e - sw_c__in__e - battery__e*mu_sb)/(R_a + R_esr*mu_sb**2)
+    _d1_winding__e = R_a*_d1_gen__out__e/(R_a + R_esr*mu_sb**2)
+    _d2_winding__e = -R_a*_d2_battery__e*mu_sb/(R_a + R_esr*mu_sb**2)
+    _d1_b15__f = _d1_gen__out__e*mu_sb/(R_a + R_esr*mu_sb**2)
+    _d2_b15__f = -_d2_battery__e*mu_sb**2/(R_a + R_esr*mu_sb**2)
+    esr__e = R_esr*mu_sb*(gen__out__e - sw_c__in__e - battery__e*mu_sb)/(R_a + R_esr*mu_sb**2)
+    _d1_esr__e = R_esr*_d1_gen__out__e*mu_sb/(R_a + R_esr*mu_sb**2)
+    _d2_esr__e = -R_esr*_d2_battery__e*mu_sb**2/(R_a + R_esr*mu_sb**2)
+    esr__f = mu_sb*(gen__out__e - sw_c__in__e - battery__e*mu_sb)/(R_a + R_esr*mu_sb**2)
+    _d1_sw_c__out__f = _d1_winding__f*(((0) if (F_bf > 0) else (mu_drive)))
+    _d2_sw_c__out__f = _d2_winding__f*(((0) if (F_bf > 0) else (mu_drive)))
+    _v = [
+        _d0_body__f*drag__e + _d0_body__f*tyre__e + _d0_drag__e*body__f + _d0_tyre__e*b4__f, -V_main*_d1_sw_c__out__f, _d1_b15__f*esr__e + _d1_brake__e*wheel__f + _d1_esr__e*esr__f + _d1_tyre__e*b4__f + _d1_wheel__f*brake__e + _d1_winding__e*winding__f + _d1_winding__f*winding__e - _d1_rw__in__f*tyre__e, -V_main*_d2_sw_c__out__f, _d2_b15__f*esr__e + _d2_esr__e*esr__f + _d2_winding__e*winding__f + _d2_winding__f*winding__e,
+    ]
+    return numpy.array(_v, dtype=float)
+
+
+def audit_jac(t, x, u, p):
+    """∂(supplied, dissipated power)/∂x: dense array 2 × 4."""
+    _J = numpy.zeros(AUDIT_JAC_SHAPE)
+    _J[_AUDIT_JAC_ROWS, _AUDIT_JAC_COLS] = audit_jac_values(t, x, u, p)
+    return _J
 
 
 def audit_powers(t, x, u, p):
@@ -369,7 +463,7 @@ def audit_powers(t, x, u, p):
     body__f = body__p/(m_w + (1/4)*m_c)
     drag__e = body__f*c_aero*abs(body__f)
     wheel__f = wheel__p/J_w
-    slip = (body__f - r_w*wheel__f)*((1/body__f) if (body__f > v_eps) else (1/v_eps))
+    slip = (body__f - r_w*wheel__f)*(((1/body__f) if (body__f > v_eps) else (1/v_eps)))
     mu = (C1*(1 - math.exp(-C2*abs(slip))) - C3*abs(slip))*_sign(slip)
     tyre__e = g*mu*(m_w + (1/4)*m_c)
     rw__in__f = r_w*wheel__f
@@ -379,13 +473,13 @@ def audit_powers(t, x, u, p):
     cvt__out__f = gear__out__f*i_cvt
     gen__out__e = K_m*cvt__out__f
     battery__e = battery__q/C_b
-    sw_c__in__e = V_main*((0) if (F_bf > 0) else (mu_drive))
+    sw_c__in__e = V_main*(((0) if (F_bf > 0) else (mu_drive)))
     winding__f = (gen__out__e - sw_c__in__e - battery__e*mu_sb)/(R_a + R_esr*mu_sb**2)
     winding__e = R_a*(gen__out__e - sw_c__in__e - battery__e*mu_sb)/(R_a + R_esr*mu_sb**2)
     b13__f = (gen__out__e - sw_c__in__e - battery__e*mu_sb)/(R_a + R_esr*mu_sb**2)
     esr__e = R_esr*mu_sb*(gen__out__e - sw_c__in__e - battery__e*mu_sb)/(R_a + R_esr*mu_sb**2)
     esr__f = mu_sb*(gen__out__e - sw_c__in__e - battery__e*mu_sb)/(R_a + R_esr*mu_sb**2)
-    sw_c__out__f = b13__f*((0) if (F_bf > 0) else (mu_drive))
+    sw_c__out__f = b13__f*(((0) if (F_bf > 0) else (mu_drive)))
     return (-V_main*sw_c__out__f, b4__f*tyre__e + body__f*drag__e + brake__e*wheel__f + esr__e*esr__f + winding__e*winding__f)
 
 
@@ -405,11 +499,11 @@ def update_0(t, x, u, p):
     SOC = battery__q/(C_b*V_rated)
     V_c = battery__q/C_b
     W = min(1, max(0, (SOC_full - SOC)/(SOC_full - SOC_knee)))
-    i_new = ((min(i_max, max(i_min, omega_m*r_w/(G*max(body__f, v_eps))))) if (F_bf > 0) else (i_drive))
+    i_new = ((min(i_max, max(i_min, omega_m*r_w/(G*(max(body__f, v_eps)))))) if (F_bf > 0) else (i_drive))
     T_cmd = min(T_reg*W, F_bf*r_w/(G*i_new))
     w_gen_new = G*i_new*wheel__f
     X_cmd = max(0, K_m*w_gen_new - R_a*T_cmd/K_m)
-    d_new = 2*X_cmd/(math.sqrt(V_c**2 + 4*R_esr*X_cmd*max(0, T_cmd)/K_m) + abs(V_c))
+    d_new = 2*X_cmd/(math.sqrt(V_c**2 + 4*R_esr*X_cmd*(max(0, T_cmd))/K_m) + abs(V_c))
     tau_f_new = max(0, F_bf*r_w - G*T_reg*W*i_new, F_bf*r_w - G*i_new*w_gen_new*K_m**2/R_a)
     return (i_new, d_new, tau_f_new)
 

@@ -8,6 +8,7 @@
 #
 #     dx/dt = rhs(t, x, u, p)      state derivatives
 #     jac(t, x, u, p)              ∂rhs/∂x (dense, n × n)
+#     jac_values(t, x, u, p)       ∂rhs/∂x, nonzero entries in the CSC pattern JAC_INDPTR, JAC_INDICES
 #     signals(t, X, U, p)          every effort and flow over a time grid (X: n × m)
 #
 # State vector x:
@@ -70,13 +71,34 @@ def rhs(t, x, u, p):
     return numpy.array([b2__e])
 
 
-def jac(t, x, u, p):
-    """Jacobian ∂(dx/dt)/∂x, derived symbolically."""
+JAC_SHAPE = (1, 1)
+JAC_INDPTR = (0, 1)
+JAC_INDICES = (0,)
+_JAC_ROWS = numpy.array(JAC_INDICES, dtype=numpy.intp)
+_JAC_COLS = numpy.repeat(numpy.arange(1), numpy.diff(JAC_INDPTR))
+
+
+def jac_values(t, x, u, p):
+    """∂(dx/dt)/∂x, derived symbolically: the nonzero entries in the CSC order of JAC_INDPTR, JAC_INDICES."""
     _, = x
     _, = u
     J_in, J_out, n, b_out = p
-    _J = numpy.zeros((1, 1))
-    _J[0, 0] = -n*(b_out*n/J_in - J_out*b_out*n**3/(J_in**2 + J_in*J_out*n**2))
+    _d0_J2__e = -J_out*b_out*n**3/(J_in**2 + J_in*J_out*n**2)
+    _d0_J1__f = 1/J_in
+    _d0_gear__out__f = _d0_J1__f*n
+    _d0_fric__e = _d0_gear__out__f*b_out
+    _d0_b4__e = _d0_J2__e + _d0_fric__e
+    _d0_gear__in__e = _d0_b4__e*n
+    _v = [
+        -_d0_gear__in__e,
+    ]
+    return numpy.array(_v, dtype=float)
+
+
+def jac(t, x, u, p):
+    """∂(dx/dt)/∂x, derived symbolically: dense array 1 × 1."""
+    _J = numpy.zeros(JAC_SHAPE)
+    _J[_JAC_ROWS, _JAC_COLS] = jac_values(t, x, u, p)
     return _J
 
 
@@ -163,15 +185,35 @@ def powers(t, _X, _U, p):
     }
 
 
-def audit_jac(t, x, u, p):
-    """∂(supplied, dissipated power)/∂x: array (2, n)."""
+AUDIT_JAC_SHAPE = (2, 1)
+AUDIT_JAC_INDPTR = (0, 2)
+AUDIT_JAC_INDICES = (0, 1)
+_AUDIT_JAC_ROWS = numpy.array(AUDIT_JAC_INDICES, dtype=numpy.intp)
+_AUDIT_JAC_COLS = numpy.repeat(numpy.arange(1), numpy.diff(AUDIT_JAC_INDPTR))
+
+
+def audit_jac_values(t, x, u, p):
+    """∂(supplied, dissipated power)/∂x: the nonzero entries in the CSC order of AUDIT_JAC_INDPTR, AUDIT_JAC_INDICES."""
     J1__p, = x
     tau_in, = u
     J_in, _, n, b_out = p
-    _A = numpy.zeros((2, 1))
-    _A[0, 0] = tau_in/J_in
-    _A[1, 0] = 2*J1__p*b_out*n**2/J_in**2
-    return _A
+    J1__f = J1__p/J_in
+    _d0_J1__f = 1/J_in
+    gear__out__f = J1__f*n
+    _d0_gear__out__f = _d0_J1__f*n
+    fric__e = b_out*gear__out__f
+    _d0_fric__e = _d0_gear__out__f*b_out
+    _v = [
+        _d0_J1__f*tau_in, _d0_fric__e*gear__out__f + _d0_gear__out__f*fric__e,
+    ]
+    return numpy.array(_v, dtype=float)
+
+
+def audit_jac(t, x, u, p):
+    """∂(supplied, dissipated power)/∂x: dense array 2 × 1."""
+    _J = numpy.zeros(AUDIT_JAC_SHAPE)
+    _J[_AUDIT_JAC_ROWS, _AUDIT_JAC_COLS] = audit_jac_values(t, x, u, p)
+    return _J
 
 
 def audit_powers(t, x, u, p):

@@ -8,6 +8,7 @@
 #
 #     dx/dt = rhs(t, x, u, p)      state derivatives
 #     jac(t, x, u, p)              ∂rhs/∂x (dense, n × n)
+#     jac_values(t, x, u, p)       ∂rhs/∂x, nonzero entries in the CSC pattern JAC_INDPTR, JAC_INDICES
 #     signals(t, X, U, p)          every effort and flow over a time grid (X: n × m)
 #
 # State vector x:
@@ -79,22 +80,38 @@ def rhs(t, x, u, p):
     return numpy.array([b2__f, b4__e, b6__f, b6__e])
 
 
-def jac(t, x, u, p):
-    """Jacobian ∂(dx/dt)/∂x, derived symbolically."""
+JAC_SHAPE = (4, 4)
+JAC_INDPTR = (0, 1, 5, 7, 10)
+JAC_INDICES = (1, 0, 1, 2, 3, 1, 3, 1, 2, 3)
+_JAC_ROWS = numpy.array(JAC_INDICES, dtype=numpy.intp)
+_JAC_COLS = numpy.repeat(numpy.arange(4), numpy.diff(JAC_INDPTR))
+
+
+def jac_values(t, x, u, p):
+    """∂(dx/dt)/∂x, derived symbolically: the nonzero entries in the CSC order of JAC_INDPTR, JAC_INDICES."""
     _, wheel__p, _, body__p = x
     _, = u
     ms, mu, ks, kt, c_sky, c_min, c_max = p
-    _J = numpy.zeros((4, 4))
-    _J[0, 1] = -1/mu
-    _J[1, 0] = kt
-    _J[1, 1] = -((((c_max/mu) if (c_max*(wheel__p/mu - body__p/ms) <= max(-body__p*c_sky/ms, c_min*(wheel__p/mu - body__p/ms))) else (((0) if (body__p*c_sky/ms <= -c_min*(wheel__p/mu - body__p/ms)) else (c_min/mu))))) if (body__p/ms - wheel__p/mu <= 0) else (((c_max/mu) if (c_max*(wheel__p/mu - body__p/ms) >= min(-body__p*c_sky/ms, c_min*(wheel__p/mu - body__p/ms))) else (((0) if (body__p*c_sky/ms >= -c_min*(wheel__p/mu - body__p/ms)) else (c_min/mu))))))
-    _J[1, 2] = -ks
-    _J[1, 3] = -((((-c_max/ms) if (c_max*(wheel__p/mu - body__p/ms) <= max(-body__p*c_sky/ms, c_min*(wheel__p/mu - body__p/ms))) else (((-c_sky/ms) if (body__p*c_sky/ms <= -c_min*(wheel__p/mu - body__p/ms)) else (-c_min/ms))))) if (body__p/ms - wheel__p/mu <= 0) else (((-c_max/ms) if (c_max*(wheel__p/mu - body__p/ms) >= min(-body__p*c_sky/ms, c_min*(wheel__p/mu - body__p/ms))) else (((-c_sky/ms) if (body__p*c_sky/ms >= -c_min*(wheel__p/mu - body__p/ms)) else (-c_min/ms))))))
-    _J[2, 1] = 1/mu
-    _J[2, 3] = -1/ms
-    _J[3, 1] = ((((c_max/mu) if (c_max*(wheel__p/mu - body__p/ms) <= max(-body__p*c_sky/ms, c_min*(wheel__p/mu - body__p/ms))) else (((0) if (body__p*c_sky/ms <= -c_min*(wheel__p/mu - body__p/ms)) else (c_min/mu))))) if (body__p/ms - wheel__p/mu <= 0) else (((c_max/mu) if (c_max*(wheel__p/mu - body__p/ms) >= min(-body__p*c_sky/ms, c_min*(wheel__p/mu - body__p/ms))) else (((0) if (body__p*c_sky/ms >= -c_min*(wheel__p/mu - body__p/ms)) else (c_min/mu))))))
-    _J[3, 2] = ks
-    _J[3, 3] = ((((-c_max/ms) if (c_max*(wheel__p/mu - body__p/ms) <= max(-body__p*c_sky/ms, c_min*(wheel__p/mu - body__p/ms))) else (((-c_sky/ms) if (body__p*c_sky/ms <= -c_min*(wheel__p/mu - body__p/ms)) else (-c_min/ms))))) if (body__p/ms - wheel__p/mu <= 0) else (((-c_max/ms) if (c_max*(wheel__p/mu - body__p/ms) >= min(-body__p*c_sky/ms, c_min*(wheel__p/mu - body__p/ms))) else (((-c_sky/ms) if (body__p*c_sky/ms >= -c_min*(wheel__p/mu - body__p/ms)) else (-c_min/ms))))))
+    wheel__f = wheel__p/mu
+    _d1_wheel__f = 1/mu
+    body__f = body__p/ms
+    _d3_body__f = 1/ms
+    b6__f = wheel__f - body__f
+    F_cmd = -body__f*c_sky
+    _d3_F_cmd = -_d3_body__f*c_sky
+    _d1_damper__e = _d1_wheel__f*(((((c_max) if (b6__f*c_max <= max(F_cmd, b6__f*c_min)) else (((0) if (F_cmd >= b6__f*c_min) else (c_min))))) if (b6__f >= 0) else (((c_max) if (b6__f*c_max >= min(F_cmd, b6__f*c_min)) else (((0) if (F_cmd <= b6__f*c_min) else (c_min)))))))
+    _d3_damper__e = _d3_F_cmd*(((((0) if (b6__f*c_max <= max(F_cmd, b6__f*c_min)) else (((1) if (F_cmd >= b6__f*c_min) else (0))))) if (b6__f >= 0) else (((0) if (b6__f*c_max >= min(F_cmd, b6__f*c_min)) else (((1) if (F_cmd <= b6__f*c_min) else (0))))))) - _d3_body__f*(((((c_max) if (b6__f*c_max <= max(F_cmd, b6__f*c_min)) else (((0) if (F_cmd >= b6__f*c_min) else (c_min))))) if (b6__f >= 0) else (((c_max) if (b6__f*c_max >= min(F_cmd, b6__f*c_min)) else (((0) if (F_cmd <= b6__f*c_min) else (c_min)))))))
+    _v = [
+        kt, -_d1_wheel__f, -_d1_damper__e, _d1_wheel__f, _d1_damper__e, -ks, ks, -_d3_damper__e,
+        -_d3_body__f, _d3_damper__e,
+    ]
+    return numpy.array(_v, dtype=float)
+
+
+def jac(t, x, u, p):
+    """∂(dx/dt)/∂x, derived symbolically: dense array 4 × 4."""
+    _J = numpy.zeros(JAC_SHAPE)
+    _J[_JAC_ROWS, _JAC_COLS] = jac_values(t, x, u, p)
     return _J
 
 
@@ -202,16 +219,39 @@ def powers(t, _X, _U, p):
     }
 
 
-def audit_jac(t, x, u, p):
-    """∂(supplied, dissipated power)/∂x: array (2, n)."""
+AUDIT_JAC_SHAPE = (2, 4)
+AUDIT_JAC_INDPTR = (0, 1, 2, 2, 3)
+AUDIT_JAC_INDICES = (0, 1, 1)
+_AUDIT_JAC_ROWS = numpy.array(AUDIT_JAC_INDICES, dtype=numpy.intp)
+_AUDIT_JAC_COLS = numpy.repeat(numpy.arange(4), numpy.diff(AUDIT_JAC_INDPTR))
+
+
+def audit_jac_values(t, x, u, p):
+    """∂(supplied, dissipated power)/∂x: the nonzero entries in the CSC order of AUDIT_JAC_INDPTR, AUDIT_JAC_INDICES."""
     _, wheel__p, _, body__p = x
     v_road, = u
     ms, mu, _, kt, c_sky, c_min, c_max = p
-    _A = numpy.zeros((2, 4))
-    _A[0, 0] = kt*v_road
-    _A[1, 1] = ((min(c_max*(wheel__p/mu - body__p/ms), max(-body__p*c_sky/ms, c_min*(wheel__p/mu - body__p/ms)))) if (body__p/ms - wheel__p/mu <= 0) else (max(c_max*(wheel__p/mu - body__p/ms), min(-body__p*c_sky/ms, c_min*(wheel__p/mu - body__p/ms)))))/mu + (wheel__p/mu - body__p/ms)*((((c_max/mu) if (c_max*(wheel__p/mu - body__p/ms) <= max(-body__p*c_sky/ms, c_min*(wheel__p/mu - body__p/ms))) else (((0) if (body__p*c_sky/ms <= -c_min*(wheel__p/mu - body__p/ms)) else (c_min/mu))))) if (body__p/ms - wheel__p/mu <= 0) else (((c_max/mu) if (c_max*(wheel__p/mu - body__p/ms) >= min(-body__p*c_sky/ms, c_min*(wheel__p/mu - body__p/ms))) else (((0) if (body__p*c_sky/ms >= -c_min*(wheel__p/mu - body__p/ms)) else (c_min/mu))))))
-    _A[1, 3] = (wheel__p/mu - body__p/ms)*((((-c_max/ms) if (c_max*(wheel__p/mu - body__p/ms) <= max(-body__p*c_sky/ms, c_min*(wheel__p/mu - body__p/ms))) else (((-c_sky/ms) if (body__p*c_sky/ms <= -c_min*(wheel__p/mu - body__p/ms)) else (-c_min/ms))))) if (body__p/ms - wheel__p/mu <= 0) else (((-c_max/ms) if (c_max*(wheel__p/mu - body__p/ms) >= min(-body__p*c_sky/ms, c_min*(wheel__p/mu - body__p/ms))) else (((-c_sky/ms) if (body__p*c_sky/ms >= -c_min*(wheel__p/mu - body__p/ms)) else (-c_min/ms)))))) - ((min(c_max*(wheel__p/mu - body__p/ms), max(-body__p*c_sky/ms, c_min*(wheel__p/mu - body__p/ms)))) if (body__p/ms - wheel__p/mu <= 0) else (max(c_max*(wheel__p/mu - body__p/ms), min(-body__p*c_sky/ms, c_min*(wheel__p/mu - body__p/ms)))))/ms
-    return _A
+    wheel__f = wheel__p/mu
+    _d1_wheel__f = 1/mu
+    body__f = body__p/ms
+    _d3_body__f = 1/ms
+    b6__f = wheel__f - body__f
+    F_cmd = -body__f*c_sky
+    _d3_F_cmd = -_d3_body__f*c_sky
+    damper__e = ((min(b6__f*c_max, max(F_cmd, b6__f*c_min))) if (b6__f >= 0) else (max(b6__f*c_max, min(F_cmd, b6__f*c_min))))
+    _d1_damper__e = _d1_wheel__f*(((((c_max) if (b6__f*c_max <= max(F_cmd, b6__f*c_min)) else (((0) if (F_cmd >= b6__f*c_min) else (c_min))))) if (b6__f >= 0) else (((c_max) if (b6__f*c_max >= min(F_cmd, b6__f*c_min)) else (((0) if (F_cmd <= b6__f*c_min) else (c_min)))))))
+    _d3_damper__e = _d3_F_cmd*(((((0) if (b6__f*c_max <= max(F_cmd, b6__f*c_min)) else (((1) if (F_cmd >= b6__f*c_min) else (0))))) if (b6__f >= 0) else (((0) if (b6__f*c_max >= min(F_cmd, b6__f*c_min)) else (((1) if (F_cmd <= b6__f*c_min) else (0))))))) - _d3_body__f*(((((c_max) if (b6__f*c_max <= max(F_cmd, b6__f*c_min)) else (((0) if (F_cmd >= b6__f*c_min) else (c_min))))) if (b6__f >= 0) else (((c_max) if (b6__f*c_max >= min(F_cmd, b6__f*c_min)) else (((0) if (F_cmd <= b6__f*c_min) else (c_min)))))))
+    _v = [
+        kt*v_road, _d1_damper__e*b6__f + _d1_wheel__f*damper__e, _d3_damper__e*b6__f - _d3_body__f*damper__e,
+    ]
+    return numpy.array(_v, dtype=float)
+
+
+def audit_jac(t, x, u, p):
+    """∂(supplied, dissipated power)/∂x: dense array 2 × 4."""
+    _J = numpy.zeros(AUDIT_JAC_SHAPE)
+    _J[_AUDIT_JAC_ROWS, _AUDIT_JAC_COLS] = audit_jac_values(t, x, u, p)
+    return _J
 
 
 def audit_powers(t, x, u, p):

@@ -8,6 +8,7 @@
 #
 #     dx/dt = rhs(t, x, u, p)      state derivatives
 #     jac(t, x, u, p)              ∂rhs/∂x (dense, n × n)
+#     jac_values(t, x, u, p)       ∂rhs/∂x, nonzero entries in the CSC pattern JAC_INDPTR, JAC_INDICES
 #     signals(t, X, U, p)          every effort and flow over a time grid (X: n × m)
 #
 # State vector x:
@@ -75,15 +76,42 @@ def rhs(t, x, u, p):
     return numpy.array([b5__e, flywheel__f])
 
 
-def jac(t, x, u, p):
-    """Jacobian ∂(dx/dt)/∂x, derived symbolically."""
+JAC_SHAPE = (2, 2)
+JAC_INDPTR = (0, 2, 3)
+JAC_INDICES = (0, 1, 0)
+_JAC_ROWS = numpy.array(JAC_INDICES, dtype=numpy.intp)
+_JAC_COLS = numpy.repeat(numpy.arange(2), numpy.diff(JAC_INDPTR))
+
+
+def jac_values(t, x, u, p):
+    """∂(dx/dt)/∂x, derived symbolically: the nonzero entries in the CSC order of JAC_INDPTR, JAC_INDICES."""
     flywheel__p, flywheel__q = x
     p_gauge, _ = u
     r_crank, l_rod, bore, R_p, J_fly, b_fly = p
-    _J = numpy.zeros((2, 2))
-    _J[0, 0] = -b_fly/J_fly - R_p*r_crank**2*((1/2)*r_crank*math.sin(2*flywheel__q)/(l_rod*math.sqrt(1 - r_crank**2*math.sin(flywheel__q)**2/l_rod**2)) + math.sin(flywheel__q))**2/J_fly
-    _J[0, 1] = -r_crank*(-1/4*math.pi*p_gauge*bore**2 + R_p*flywheel__p*r_crank*((1/2)*r_crank*math.sin(2*flywheel__q)/(l_rod*math.sqrt(1 - r_crank**2*math.sin(flywheel__q)**2/l_rod**2)) + math.sin(flywheel__q))/J_fly)*(r_crank*math.cos(2*flywheel__q)/(l_rod*math.sqrt(1 - r_crank**2*math.sin(flywheel__q)**2/l_rod**2)) + (1/2)*r_crank**3*math.cos(flywheel__q)*math.sin(flywheel__q)*math.sin(2*flywheel__q)/(l_rod**3*(1 - r_crank**2*math.sin(flywheel__q)**2/l_rod**2)**(3/2)) + math.cos(flywheel__q)) - R_p*flywheel__p*r_crank**2*((1/2)*r_crank*math.sin(2*flywheel__q)/(l_rod*math.sqrt(1 - r_crank**2*math.sin(flywheel__q)**2/l_rod**2)) + math.sin(flywheel__q))*(r_crank*math.cos(2*flywheel__q)/(l_rod*math.sqrt(1 - r_crank**2*math.sin(flywheel__q)**2/l_rod**2)) + (1/2)*r_crank**3*math.cos(flywheel__q)*math.sin(flywheel__q)*math.sin(2*flywheel__q)/(l_rod**3*(1 - r_crank**2*math.sin(flywheel__q)**2/l_rod**2)**(3/2)) + math.cos(flywheel__q))/J_fly
-    _J[1, 0] = 1/J_fly
+    gas__e = (1/4)*math.pi*p_gauge*bore**2
+    flywheel__f = flywheel__p/J_fly
+    _d0_flywheel__f = 1/J_fly
+    crank__out__f = flywheel__f*r_crank*((1/2)*r_crank*math.sin(2*flywheel__q)/(l_rod*math.sqrt(1 - r_crank**2*math.sin(flywheel__q)**2/l_rod**2)) + math.sin(flywheel__q))
+    _d0_crank__out__f = _d0_flywheel__f*r_crank*((1/2)*r_crank*math.sin(2*flywheel__q)/(l_rod*math.sqrt(1 - r_crank**2*math.sin(flywheel__q)**2/l_rod**2)) + math.sin(flywheel__q))
+    _d1_crank__out__f = flywheel__f*r_crank*(r_crank*math.cos(2*flywheel__q)/(l_rod*math.sqrt(1 - r_crank**2*math.sin(flywheel__q)**2/l_rod**2)) + (1/2)*r_crank**3*math.cos(flywheel__q)*math.sin(flywheel__q)*math.sin(2*flywheel__q)/(l_rod**3*(1 - r_crank**2*math.sin(flywheel__q)**2/l_rod**2)**(3/2)) + math.cos(flywheel__q))
+    piston_friction__e = R_p*crank__out__f
+    _d0_piston_friction__e = R_p*_d0_crank__out__f
+    _d1_piston_friction__e = R_p*_d1_crank__out__f
+    b3__e = piston_friction__e - gas__e
+    _d0_crank__in__e = _d0_piston_friction__e*r_crank*((1/2)*r_crank*math.sin(2*flywheel__q)/(l_rod*math.sqrt(1 - r_crank**2*math.sin(flywheel__q)**2/l_rod**2)) + math.sin(flywheel__q))
+    _d1_crank__in__e = _d1_piston_friction__e*r_crank*((1/2)*r_crank*math.sin(2*flywheel__q)/(l_rod*math.sqrt(1 - r_crank**2*math.sin(flywheel__q)**2/l_rod**2)) + math.sin(flywheel__q)) + b3__e*r_crank*(r_crank*math.cos(2*flywheel__q)/(l_rod*math.sqrt(1 - r_crank**2*math.sin(flywheel__q)**2/l_rod**2)) + (1/2)*r_crank**3*math.cos(flywheel__q)*math.sin(flywheel__q)*math.sin(2*flywheel__q)/(l_rod**3*(1 - r_crank**2*math.sin(flywheel__q)**2/l_rod**2)**(3/2)) + math.cos(flywheel__q))
+    _d0_bearing__e = _d0_flywheel__f*b_fly
+    _d0_b5__e = -_d0_bearing__e - _d0_crank__in__e
+    _v = [
+        _d0_b5__e, _d0_flywheel__f, -_d1_crank__in__e,
+    ]
+    return numpy.array(_v, dtype=float)
+
+
+def jac(t, x, u, p):
+    """∂(dx/dt)/∂x, derived symbolically: dense array 2 × 2."""
+    _J = numpy.zeros(JAC_SHAPE)
+    _J[_JAC_ROWS, _JAC_COLS] = jac_values(t, x, u, p)
     return _J
 
 
@@ -178,17 +206,40 @@ def powers(t, _X, _U, p):
     }
 
 
-def audit_jac(t, x, u, p):
-    """∂(supplied, dissipated power)/∂x: array (2, n)."""
+AUDIT_JAC_SHAPE = (2, 2)
+AUDIT_JAC_INDPTR = (0, 2, 4)
+AUDIT_JAC_INDICES = (0, 1, 0, 1)
+_AUDIT_JAC_ROWS = numpy.array(AUDIT_JAC_INDICES, dtype=numpy.intp)
+_AUDIT_JAC_COLS = numpy.repeat(numpy.arange(2), numpy.diff(AUDIT_JAC_INDPTR))
+
+
+def audit_jac_values(t, x, u, p):
+    """∂(supplied, dissipated power)/∂x: the nonzero entries in the CSC order of AUDIT_JAC_INDPTR, AUDIT_JAC_INDICES."""
     flywheel__p, flywheel__q = x
     p_gauge, tau_load = u
     r_crank, l_rod, bore, R_p, J_fly, b_fly = p
-    _A = numpy.zeros((2, 2))
-    _A[0, 0] = -tau_load/J_fly + (1/4)*math.pi*p_gauge*r_crank*bore**2*((1/2)*r_crank*math.sin(2*flywheel__q)/(l_rod*math.sqrt(1 - r_crank**2*math.sin(flywheel__q)**2/l_rod**2)) + math.sin(flywheel__q))/J_fly
-    _A[0, 1] = (1/4)*math.pi*flywheel__p*p_gauge*r_crank*bore**2*(r_crank*math.cos(2*flywheel__q)/(l_rod*math.sqrt(1 - r_crank**2*math.sin(flywheel__q)**2/l_rod**2)) + (1/2)*r_crank**3*math.cos(flywheel__q)*math.sin(flywheel__q)*math.sin(2*flywheel__q)/(l_rod**3*(1 - r_crank**2*math.sin(flywheel__q)**2/l_rod**2)**(3/2)) + math.cos(flywheel__q))/J_fly
-    _A[1, 0] = 2*b_fly*flywheel__p/J_fly**2 + 2*R_p*flywheel__p*r_crank**2*((1/2)*r_crank*math.sin(2*flywheel__q)/(l_rod*math.sqrt(1 - r_crank**2*math.sin(flywheel__q)**2/l_rod**2)) + math.sin(flywheel__q))**2/J_fly**2
-    _A[1, 1] = R_p*flywheel__p**2*r_crank**2*(2*math.sin(flywheel__q) + r_crank*math.sin(2*flywheel__q)/(l_rod*math.sqrt(1 - r_crank**2*math.sin(flywheel__q)**2/l_rod**2)))*(r_crank*math.cos(2*flywheel__q)/(l_rod*math.sqrt(1 - r_crank**2*math.sin(flywheel__q)**2/l_rod**2)) + (1/2)*r_crank**3*math.cos(flywheel__q)*math.sin(flywheel__q)*math.sin(2*flywheel__q)/(l_rod**3*(1 - r_crank**2*math.sin(flywheel__q)**2/l_rod**2)**(3/2)) + math.cos(flywheel__q))/J_fly**2
-    return _A
+    gas__e = (1/4)*math.pi*p_gauge*bore**2
+    flywheel__f = flywheel__p/J_fly
+    _d0_flywheel__f = 1/J_fly
+    crank__out__f = flywheel__f*r_crank*((1/2)*r_crank*math.sin(2*flywheel__q)/(l_rod*math.sqrt(1 - r_crank**2*math.sin(flywheel__q)**2/l_rod**2)) + math.sin(flywheel__q))
+    _d0_crank__out__f = _d0_flywheel__f*r_crank*((1/2)*r_crank*math.sin(2*flywheel__q)/(l_rod*math.sqrt(1 - r_crank**2*math.sin(flywheel__q)**2/l_rod**2)) + math.sin(flywheel__q))
+    _d1_crank__out__f = flywheel__f*r_crank*(r_crank*math.cos(2*flywheel__q)/(l_rod*math.sqrt(1 - r_crank**2*math.sin(flywheel__q)**2/l_rod**2)) + (1/2)*r_crank**3*math.cos(flywheel__q)*math.sin(flywheel__q)*math.sin(2*flywheel__q)/(l_rod**3*(1 - r_crank**2*math.sin(flywheel__q)**2/l_rod**2)**(3/2)) + math.cos(flywheel__q))
+    piston_friction__e = R_p*crank__out__f
+    _d0_piston_friction__e = R_p*_d0_crank__out__f
+    _d1_piston_friction__e = R_p*_d1_crank__out__f
+    bearing__e = b_fly*flywheel__f
+    _d0_bearing__e = _d0_flywheel__f*b_fly
+    _v = [
+        _d0_crank__out__f*gas__e - _d0_flywheel__f*tau_load, _d0_bearing__e*flywheel__f + _d0_crank__out__f*piston_friction__e + _d0_flywheel__f*bearing__e + _d0_piston_friction__e*crank__out__f, _d1_crank__out__f*gas__e, _d1_crank__out__f*piston_friction__e + _d1_piston_friction__e*crank__out__f,
+    ]
+    return numpy.array(_v, dtype=float)
+
+
+def audit_jac(t, x, u, p):
+    """∂(supplied, dissipated power)/∂x: dense array 2 × 2."""
+    _J = numpy.zeros(AUDIT_JAC_SHAPE)
+    _J[_AUDIT_JAC_ROWS, _AUDIT_JAC_COLS] = audit_jac_values(t, x, u, p)
+    return _J
 
 
 def audit_powers(t, x, u, p):

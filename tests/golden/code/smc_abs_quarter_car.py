@@ -8,6 +8,7 @@
 #
 #     dx/dt = rhs(t, x, u, p)      state derivatives
 #     jac(t, x, u, p)              ∂rhs/∂x (dense, n × n)
+#     jac_values(t, x, u, p)       ∂rhs/∂x, nonzero entries in the CSC pattern JAC_INDPTR, JAC_INDICES
 #     signals(t, X, U, p)          every effort and flow over a time grid (X: n × m)
 #
 # State vector x:
@@ -82,7 +83,7 @@ def rhs(t, x, u, p):
     m_w, m_c, g, J_w, r_w, c_aero, C1, C2, C3, tau_init, sigma_des, _, eta, phi, mu_hat_scale, v_eps, w_eps, _ = p
     body__f = body__p/(m_w + (1/4)*m_c)
     wheel__f = wheel__p/J_w
-    slip = (body__f - r_w*wheel__f)*((1/body__f) if (body__f > v_eps) else (1/v_eps))
+    slip = (body__f - r_w*wheel__f)*(((1/body__f) if (body__f > v_eps) else (1/v_eps)))
     mu = (C1*(1 - math.exp(-C2*abs(slip))) - C3*abs(slip))*_sign(slip)
     F_z = g*(m_w + (1/4)*m_c)
     F_x = F_z*mu
@@ -90,7 +91,7 @@ def rhs(t, x, u, p):
     b2__e = -F_x - drag__e
     tyre_wheel__e = F_x*r_w
     S = slip - sigma_des
-    sat_S = (1/2)*abs(1 + S/phi) - 1/2*abs(-1 + S/phi)
+    sat_S = (1/2)*abs(1 + S/phi) - (1/2)*abs(-1 + S/phi)
     mu_hat = mu*mu_hat_scale
     q_eq = J_w*((1 - slip)*(F_z*mu_hat + c_aero*body__f**2)/(m_w + (1/4)*m_c) + F_z*mu_hat*r_w**2/J_w)/r_w
     tau_smc = q_eq - J_w*body__f*eta*sat_S/r_w
@@ -100,17 +101,65 @@ def rhs(t, x, u, p):
     return numpy.array([b2__e, b5__e, body__f])
 
 
-def jac(t, x, u, p):
-    """Jacobian ∂(dx/dt)/∂x, derived symbolically."""
+JAC_SHAPE = (3, 3)
+JAC_INDPTR = (0, 3, 5, 5)
+JAC_INDICES = (0, 1, 2, 0, 1)
+_JAC_ROWS = numpy.array(JAC_INDICES, dtype=numpy.intp)
+_JAC_COLS = numpy.repeat(numpy.arange(3), numpy.diff(JAC_INDPTR))
+
+
+def jac_values(t, x, u, p):
+    """∂(dx/dt)/∂x, derived symbolically: the nonzero entries in the CSC order of JAC_INDPTR, JAC_INDICES."""
     body__p, wheel__p, _ = x
     smc, _, _, _, _ = u
     m_w, m_c, g, J_w, r_w, c_aero, C1, C2, C3, tau_init, sigma_des, _, eta, phi, mu_hat_scale, v_eps, w_eps, _ = p
-    _J = numpy.zeros((3, 3))
-    _J[0, 0] = -c_aero*abs(body__p/(m_w + (1/4)*m_c))/(m_w + (1/4)*m_c) - body__p*c_aero*_sign(body__p/(m_w + (1/4)*m_c))/(m_w + (1/4)*m_c)**2 - g*(m_w + (1/4)*m_c)*(-C3*((((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))/(m_w + (1/4)*m_c) + (body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*((-(m_w + (1/4)*m_c)/body__p**2) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (0)))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))) + C1*C2*((((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))/(m_w + (1/4)*m_c) + (body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*((-(m_w + (1/4)*m_c)/body__p**2) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (0)))*math.exp(-C2*abs((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))
-    _J[0, 1] = -g*(m_w + (1/4)*m_c)*(C3*r_w*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))/J_w - C1*C2*r_w*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))*math.exp(-C2*abs((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))/J_w)*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))
-    _J[1, 0] = -wheel__p*((J_w*((1 - (body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))*(2*body__p*c_aero/(m_w + (1/4)*m_c)**2 + g*mu_hat_scale*(m_w + (1/4)*m_c)*(-C3*((((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))/(m_w + (1/4)*m_c) + (body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*((-(m_w + (1/4)*m_c)/body__p**2) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (0)))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))) + C1*C2*((((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))/(m_w + (1/4)*m_c) + (body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*((-(m_w + (1/4)*m_c)/body__p**2) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (0)))*math.exp(-C2*abs((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))/(m_w + (1/4)*m_c) + (-(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))/(m_w + (1/4)*m_c) - (body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*((-(m_w + (1/4)*m_c)/body__p**2) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (0)))*(c_aero*body__p**2/(m_w + (1/4)*m_c)**2 + g*mu_hat_scale*(m_w + (1/4)*m_c)*(C1*(1 - math.exp(-C2*abs((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))) - C3*abs((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))/(m_w + (1/4)*m_c) + g*mu_hat_scale*r_w**2*(m_w + (1/4)*m_c)*(-C3*((((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))/(m_w + (1/4)*m_c) + (body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*((-(m_w + (1/4)*m_c)/body__p**2) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (0)))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))) + C1*C2*((((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))/(m_w + (1/4)*m_c) + (body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*((-(m_w + (1/4)*m_c)/body__p**2) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (0)))*math.exp(-C2*abs((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))/J_w)/r_w - J_w*eta*((1/2)*abs(1 + (-sigma_des + (body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))/phi) - 1/2*abs(1 + (sigma_des - (body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))/phi))/(r_w*(m_w + (1/4)*m_c)) - J_w*body__p*eta*((1/2)*((((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))/(m_w + (1/4)*m_c) + (body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*((-(m_w + (1/4)*m_c)/body__p**2) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (0)))*_sign(1 + (-sigma_des + (body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))/phi)/phi - 1/2*(-(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))/(m_w + (1/4)*m_c) - (body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*((-(m_w + (1/4)*m_c)/body__p**2) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (0)))*_sign(1 + (sigma_des - (body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))/phi)/phi)/(r_w*(m_w + (1/4)*m_c))) if (smc > 0.5) else (0))/(J_w*math.sqrt(w_eps**2 + wheel__p**2/J_w**2)) + g*r_w*(m_w + (1/4)*m_c)*(-C3*((((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))/(m_w + (1/4)*m_c) + (body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*((-(m_w + (1/4)*m_c)/body__p**2) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (0)))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))) + C1*C2*((((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))/(m_w + (1/4)*m_c) + (body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*((-(m_w + (1/4)*m_c)/body__p**2) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (0)))*math.exp(-C2*abs((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))
-    _J[1, 1] = -((J_w*((1 - (body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))*(c_aero*body__p**2/(m_w + (1/4)*m_c)**2 + g*mu_hat_scale*(m_w + (1/4)*m_c)*(C1*(1 - math.exp(-C2*abs((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))) - C3*abs((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))/(m_w + (1/4)*m_c) + g*mu_hat_scale*r_w**2*(m_w + (1/4)*m_c)*(C1*(1 - math.exp(-C2*abs((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))) - C3*abs((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))/J_w)/r_w - J_w*body__p*eta*((1/2)*abs(1 + (-sigma_des + (body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))/phi) - 1/2*abs(1 + (sigma_des - (body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))/phi))/(r_w*(m_w + (1/4)*m_c))) if (smc > 0.5) else (tau_init))/(J_w*math.sqrt(w_eps**2 + wheel__p**2/J_w**2)) + wheel__p**2*((J_w*((1 - (body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))*(c_aero*body__p**2/(m_w + (1/4)*m_c)**2 + g*mu_hat_scale*(m_w + (1/4)*m_c)*(C1*(1 - math.exp(-C2*abs((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))) - C3*abs((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))/(m_w + (1/4)*m_c) + g*mu_hat_scale*r_w**2*(m_w + (1/4)*m_c)*(C1*(1 - math.exp(-C2*abs((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))) - C3*abs((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))/J_w)/r_w - J_w*body__p*eta*((1/2)*abs(1 + (-sigma_des + (body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))/phi) - 1/2*abs(1 + (sigma_des - (body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))/phi))/(r_w*(m_w + (1/4)*m_c))) if (smc > 0.5) else (tau_init))/(J_w**3*(w_eps**2 + wheel__p**2/J_w**2)**(3/2)) - wheel__p*((J_w*(g*mu_hat_scale*(1 - (body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))*(C3*r_w*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))/J_w - C1*C2*r_w*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))*math.exp(-C2*abs((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))/J_w)*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))) + r_w*(c_aero*body__p**2/(m_w + (1/4)*m_c)**2 + g*mu_hat_scale*(m_w + (1/4)*m_c)*(C1*(1 - math.exp(-C2*abs((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))) - C3*abs((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))/(J_w*(m_w + (1/4)*m_c)) + g*mu_hat_scale*r_w**2*(m_w + (1/4)*m_c)*(C3*r_w*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))/J_w - C1*C2*r_w*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))*math.exp(-C2*abs((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))/J_w)*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))/J_w)/r_w - J_w*body__p*eta*(-1/2*r_w*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))*_sign(1 + (sigma_des - (body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))/phi)/(J_w*phi) - 1/2*r_w*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))*_sign(1 + (-sigma_des + (body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))/phi)/(J_w*phi))/(r_w*(m_w + (1/4)*m_c))) if (smc > 0.5) else (0))/(J_w*math.sqrt(w_eps**2 + wheel__p**2/J_w**2)) + g*r_w*(m_w + (1/4)*m_c)*(C3*r_w*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))/J_w - C1*C2*r_w*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))*math.exp(-C2*abs((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))/J_w)*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))
-    _J[2, 0] = 1/(m_w + (1/4)*m_c)
+    body__f = body__p/(m_w + (1/4)*m_c)
+    _d0_body__f = 1/(m_w + (1/4)*m_c)
+    wheel__f = wheel__p/J_w
+    _d1_wheel__f = 1/J_w
+    slip = (body__f - r_w*wheel__f)*(((1/body__f) if (body__f > v_eps) else (1/v_eps)))
+    _d0_slip = _d0_body__f*((body__f - r_w*wheel__f)*(((-1/body__f**2) if (body__f > v_eps) else (0))) + ((1/body__f) if (body__f > v_eps) else (1/v_eps)))
+    _d1_slip = -_d1_wheel__f*r_w*(((1/body__f) if (body__f > v_eps) else (1/v_eps)))
+    mu = (C1*(1 - math.exp(-C2*abs(slip))) - C3*abs(slip))*_sign(slip)
+    _d0_mu = _d0_slip*(-C3*_sign(slip) + C1*C2*math.exp(-C2*abs(slip))*_sign(slip))*_sign(slip)
+    _d1_mu = _d1_slip*(-C3*_sign(slip) + C1*C2*math.exp(-C2*abs(slip))*_sign(slip))*_sign(slip)
+    F_z = g*(m_w + (1/4)*m_c)
+    _d0_F_x = F_z*_d0_mu
+    _d1_F_x = F_z*_d1_mu
+    _d0_drag__e = _d0_body__f*(c_aero*abs(body__f) + body__f*c_aero*_sign(body__f))
+    _d0_b2__e = -_d0_F_x - _d0_drag__e
+    _d0_tyre_wheel__e = _d0_F_x*r_w
+    _d1_tyre_wheel__e = _d1_F_x*r_w
+    S = slip - sigma_des
+    sat_S = (1/2)*abs(1 + S/phi) - (1/2)*abs(-1 + S/phi)
+    _d0_sat_S = (1/2)*_d0_slip*_sign(1 + S/phi)/phi - (1/2)*_d0_slip*_sign(-1 + S/phi)/phi
+    _d1_sat_S = (1/2)*_d1_slip*_sign(1 + S/phi)/phi - (1/2)*_d1_slip*_sign(-1 + S/phi)/phi
+    mu_hat = mu*mu_hat_scale
+    _d0_mu_hat = _d0_mu*mu_hat_scale
+    _d1_mu_hat = _d1_mu*mu_hat_scale
+    q_eq = J_w*((1 - slip)*(F_z*mu_hat + c_aero*body__f**2)/(m_w + (1/4)*m_c) + F_z*mu_hat*r_w**2/J_w)/r_w
+    _d0_q_eq = J_w*_d0_mu_hat*(F_z*r_w**2/J_w + F_z*(1 - slip)/(m_w + (1/4)*m_c))/r_w - J_w*_d0_slip*(F_z*mu_hat + c_aero*body__f**2)/(r_w*(m_w + (1/4)*m_c)) + 2*J_w*_d0_body__f*body__f*c_aero*(1 - slip)/(r_w*(m_w + (1/4)*m_c))
+    _d1_q_eq = J_w*_d1_mu_hat*(F_z*r_w**2/J_w + F_z*(1 - slip)/(m_w + (1/4)*m_c))/r_w - J_w*_d1_slip*(F_z*mu_hat + c_aero*body__f**2)/(r_w*(m_w + (1/4)*m_c))
+    tau_smc = q_eq - J_w*body__f*eta*sat_S/r_w
+    _d0_tau_smc = _d0_q_eq - J_w*_d0_body__f*eta*sat_S/r_w - J_w*_d0_sat_S*body__f*eta/r_w
+    _d1_tau_smc = _d1_q_eq - J_w*_d1_sat_S*body__f*eta/r_w
+    tau_b = ((tau_smc) if (smc > 0.5) else (tau_init))
+    _d0_tau_b = _d0_tau_smc*(((1) if (smc > 0.5) else (0)))
+    _d1_tau_b = _d1_tau_smc*(((1) if (smc > 0.5) else (0)))
+    _d0_brake__e = _d0_tau_b*wheel__f/math.sqrt(w_eps**2 + wheel__f**2)
+    _d1_brake__e = _d1_wheel__f*(tau_b/math.sqrt(w_eps**2 + wheel__f**2) - tau_b*wheel__f**2/(w_eps**2 + wheel__f**2)**(3/2)) + _d1_tau_b*wheel__f/math.sqrt(w_eps**2 + wheel__f**2)
+    _d0_b5__e = _d0_tyre_wheel__e - _d0_brake__e
+    _d1_b5__e = _d1_tyre_wheel__e - _d1_brake__e
+    _v = [
+        _d0_b2__e, _d0_b5__e, _d0_body__f, -_d1_F_x, _d1_b5__e,
+    ]
+    return numpy.array(_v, dtype=float)
+
+
+def jac(t, x, u, p):
+    """∂(dx/dt)/∂x, derived symbolically: dense array 3 × 3."""
+    _J = numpy.zeros(JAC_SHAPE)
+    _J[_JAC_ROWS, _JAC_COLS] = jac_values(t, x, u, p)
     return _J
 
 
@@ -128,7 +177,7 @@ def signals(t, _X, _U, p):
     _full = numpy.ones_like(t)
     body__f = body__p/(m_w + (1/4)*m_c)
     wheel__f = wheel__p/J_w
-    slip = (body__f - r_w*wheel__f)*numpy.select([numpy.greater(body__f, v_eps),True], [body__f**(-1.0),v_eps**(-1.0)], default=numpy.nan)
+    slip = (body__f - r_w*wheel__f)*(numpy.select([numpy.greater(body__f, v_eps),True], [1/body__f,1/v_eps], default=numpy.nan))
     mu = (C1*(1 - numpy.exp(-C2*abs(slip))) - C3*abs(slip))*numpy.sign(slip)
     F_z = g*(m_w + (1/4)*m_c)
     F_x = F_z*mu
@@ -136,7 +185,7 @@ def signals(t, _X, _U, p):
     b2__e = -F_x - drag__e
     tyre_wheel__e = F_x*r_w
     S = slip - sigma_des
-    sat_S = (1/2)*abs(1 + S/phi) - 1/2*abs(-1 + S/phi)
+    sat_S = (1/2)*abs(1 + S/phi) - (1/2)*abs(-1 + S/phi)
     mu_hat = mu*mu_hat_scale
     q_eq = J_w*((1 - slip)*(F_z*mu_hat + c_aero*body__f**2)/(m_w + (1/4)*m_c) + F_z*mu_hat*r_w**2/J_w)/r_w
     tau_smc = q_eq - J_w*body__f*eta*sat_S/r_w
@@ -210,14 +259,14 @@ def powers(t, _X, _U, p):
     _full = numpy.ones_like(t)
     body__f = body__p/(m_w + (1/4)*m_c)
     wheel__f = wheel__p/J_w
-    slip = (body__f - r_w*wheel__f)*numpy.select([numpy.greater(body__f, v_eps),True], [body__f**(-1.0),v_eps**(-1.0)], default=numpy.nan)
+    slip = (body__f - r_w*wheel__f)*(numpy.select([numpy.greater(body__f, v_eps),True], [1/body__f,1/v_eps], default=numpy.nan))
     mu = (C1*(1 - numpy.exp(-C2*abs(slip))) - C3*abs(slip))*numpy.sign(slip)
     F_z = g*(m_w + (1/4)*m_c)
     F_x = F_z*mu
     drag__e = body__f*c_aero*abs(body__f)
     tyre_wheel__e = F_x*r_w
     S = slip - sigma_des
-    sat_S = (1/2)*abs(1 + S/phi) - 1/2*abs(-1 + S/phi)
+    sat_S = (1/2)*abs(1 + S/phi) - (1/2)*abs(-1 + S/phi)
     mu_hat = mu*mu_hat_scale
     q_eq = J_w*((1 - slip)*(F_z*mu_hat + c_aero*body__f**2)/(m_w + (1/4)*m_c) + F_z*mu_hat*r_w**2/J_w)/r_w
     tau_smc = q_eq - J_w*body__f*eta*sat_S/r_w
@@ -231,17 +280,67 @@ def powers(t, _X, _U, p):
     }
 
 
-def audit_jac(t, x, u, p):
-    """∂(supplied, dissipated power)/∂x: array (2, n)."""
+AUDIT_JAC_SHAPE = (2, 3)
+AUDIT_JAC_INDPTR = (0, 2, 4, 4)
+AUDIT_JAC_INDICES = (0, 1, 0, 1)
+_AUDIT_JAC_ROWS = numpy.array(AUDIT_JAC_INDICES, dtype=numpy.intp)
+_AUDIT_JAC_COLS = numpy.repeat(numpy.arange(3), numpy.diff(AUDIT_JAC_INDPTR))
+
+
+def audit_jac_values(t, x, u, p):
+    """∂(supplied, dissipated power)/∂x: the nonzero entries in the CSC order of AUDIT_JAC_INDPTR, AUDIT_JAC_INDICES."""
     body__p, wheel__p, _ = x
     smc, _, _, _, _ = u
     m_w, m_c, g, J_w, r_w, c_aero, C1, C2, C3, tau_init, sigma_des, _, eta, phi, mu_hat_scale, v_eps, w_eps, _ = p
-    _A = numpy.zeros((2, 3))
-    _A[0, 0] = -g*(C1*(1 - math.exp(-C2*abs((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))) - C3*abs((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))) - body__p*g*(-C3*((((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))/(m_w + (1/4)*m_c) + (body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*((-(m_w + (1/4)*m_c)/body__p**2) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (0)))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))) + C1*C2*((((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))/(m_w + (1/4)*m_c) + (body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*((-(m_w + (1/4)*m_c)/body__p**2) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (0)))*math.exp(-C2*abs((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))) + g*r_w*wheel__p*(m_w + (1/4)*m_c)*(-C3*((((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))/(m_w + (1/4)*m_c) + (body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*((-(m_w + (1/4)*m_c)/body__p**2) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (0)))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))) + C1*C2*((((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))/(m_w + (1/4)*m_c) + (body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*((-(m_w + (1/4)*m_c)/body__p**2) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (0)))*math.exp(-C2*abs((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))/J_w
-    _A[0, 1] = -body__p*g*(C3*r_w*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))/J_w - C1*C2*r_w*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))*math.exp(-C2*abs((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))/J_w)*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))) + g*r_w*(m_w + (1/4)*m_c)*(C1*(1 - math.exp(-C2*abs((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))) - C3*abs((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))/J_w + g*r_w*wheel__p*(m_w + (1/4)*m_c)*(C3*r_w*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))/J_w - C1*C2*r_w*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))*math.exp(-C2*abs((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))/J_w)*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))/J_w
-    _A[1, 0] = c_aero*body__p**2*_sign(body__p/(m_w + (1/4)*m_c))/(m_w + (1/4)*m_c)**3 + wheel__p**2*((J_w*((1 - (body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))*(2*body__p*c_aero/(m_w + (1/4)*m_c)**2 + g*mu_hat_scale*(m_w + (1/4)*m_c)*(-C3*((((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))/(m_w + (1/4)*m_c) + (body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*((-(m_w + (1/4)*m_c)/body__p**2) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (0)))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))) + C1*C2*((((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))/(m_w + (1/4)*m_c) + (body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*((-(m_w + (1/4)*m_c)/body__p**2) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (0)))*math.exp(-C2*abs((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))/(m_w + (1/4)*m_c) + (-(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))/(m_w + (1/4)*m_c) - (body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*((-(m_w + (1/4)*m_c)/body__p**2) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (0)))*(c_aero*body__p**2/(m_w + (1/4)*m_c)**2 + g*mu_hat_scale*(m_w + (1/4)*m_c)*(C1*(1 - math.exp(-C2*abs((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))) - C3*abs((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))/(m_w + (1/4)*m_c) + g*mu_hat_scale*r_w**2*(m_w + (1/4)*m_c)*(-C3*((((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))/(m_w + (1/4)*m_c) + (body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*((-(m_w + (1/4)*m_c)/body__p**2) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (0)))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))) + C1*C2*((((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))/(m_w + (1/4)*m_c) + (body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*((-(m_w + (1/4)*m_c)/body__p**2) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (0)))*math.exp(-C2*abs((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))/J_w)/r_w - J_w*eta*((1/2)*abs(1 + (-sigma_des + (body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))/phi) - 1/2*abs(1 + (sigma_des - (body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))/phi))/(r_w*(m_w + (1/4)*m_c)) - J_w*body__p*eta*((1/2)*((((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))/(m_w + (1/4)*m_c) + (body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*((-(m_w + (1/4)*m_c)/body__p**2) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (0)))*_sign(1 + (-sigma_des + (body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))/phi)/phi - 1/2*(-(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))/(m_w + (1/4)*m_c) - (body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*((-(m_w + (1/4)*m_c)/body__p**2) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (0)))*_sign(1 + (sigma_des - (body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))/phi)/phi)/(r_w*(m_w + (1/4)*m_c))) if (smc > 0.5) else (0))/(J_w**2*math.sqrt(w_eps**2 + wheel__p**2/J_w**2)) + 2*body__p*c_aero*abs(body__p/(m_w + (1/4)*m_c))/(m_w + (1/4)*m_c)**2
-    _A[1, 1] = wheel__p**2*((J_w*(g*mu_hat_scale*(1 - (body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))*(C3*r_w*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))/J_w - C1*C2*r_w*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))*math.exp(-C2*abs((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))/J_w)*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))) + r_w*(c_aero*body__p**2/(m_w + (1/4)*m_c)**2 + g*mu_hat_scale*(m_w + (1/4)*m_c)*(C1*(1 - math.exp(-C2*abs((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))) - C3*abs((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))/(J_w*(m_w + (1/4)*m_c)) + g*mu_hat_scale*r_w**2*(m_w + (1/4)*m_c)*(C3*r_w*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))/J_w - C1*C2*r_w*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))*math.exp(-C2*abs((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))/J_w)*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))/J_w)/r_w - J_w*body__p*eta*(-1/2*r_w*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))*_sign(1 + (sigma_des - (body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))/phi)/(J_w*phi) - 1/2*r_w*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))*_sign(1 + (-sigma_des + (body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))/phi)/(J_w*phi))/(r_w*(m_w + (1/4)*m_c))) if (smc > 0.5) else (0))/(J_w**2*math.sqrt(w_eps**2 + wheel__p**2/J_w**2)) - wheel__p**3*((J_w*((1 - (body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))*(c_aero*body__p**2/(m_w + (1/4)*m_c)**2 + g*mu_hat_scale*(m_w + (1/4)*m_c)*(C1*(1 - math.exp(-C2*abs((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))) - C3*abs((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))/(m_w + (1/4)*m_c) + g*mu_hat_scale*r_w**2*(m_w + (1/4)*m_c)*(C1*(1 - math.exp(-C2*abs((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))) - C3*abs((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))/J_w)/r_w - J_w*body__p*eta*((1/2)*abs(1 + (-sigma_des + (body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))/phi) - 1/2*abs(1 + (sigma_des - (body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))/phi))/(r_w*(m_w + (1/4)*m_c))) if (smc > 0.5) else (tau_init))/(J_w**4*(w_eps**2 + wheel__p**2/J_w**2)**(3/2)) + 2*wheel__p*((J_w*((1 - (body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))*(c_aero*body__p**2/(m_w + (1/4)*m_c)**2 + g*mu_hat_scale*(m_w + (1/4)*m_c)*(C1*(1 - math.exp(-C2*abs((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))) - C3*abs((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))/(m_w + (1/4)*m_c) + g*mu_hat_scale*r_w**2*(m_w + (1/4)*m_c)*(C1*(1 - math.exp(-C2*abs((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))) - C3*abs((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps))))*_sign((body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))/J_w)/r_w - J_w*body__p*eta*((1/2)*abs(1 + (-sigma_des + (body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))/phi) - 1/2*abs(1 + (sigma_des - (body__p/(m_w + (1/4)*m_c) - r_w*wheel__p/J_w)*(((m_w + (1/4)*m_c)/body__p) if (v_eps < body__p/(m_w + (1/4)*m_c)) else (1/v_eps)))/phi))/(r_w*(m_w + (1/4)*m_c))) if (smc > 0.5) else (tau_init))/(J_w**2*math.sqrt(w_eps**2 + wheel__p**2/J_w**2))
-    return _A
+    body__f = body__p/(m_w + (1/4)*m_c)
+    _d0_body__f = 1/(m_w + (1/4)*m_c)
+    wheel__f = wheel__p/J_w
+    _d1_wheel__f = 1/J_w
+    slip = (body__f - r_w*wheel__f)*(((1/body__f) if (body__f > v_eps) else (1/v_eps)))
+    _d0_slip = _d0_body__f*((body__f - r_w*wheel__f)*(((-1/body__f**2) if (body__f > v_eps) else (0))) + ((1/body__f) if (body__f > v_eps) else (1/v_eps)))
+    _d1_slip = -_d1_wheel__f*r_w*(((1/body__f) if (body__f > v_eps) else (1/v_eps)))
+    mu = (C1*(1 - math.exp(-C2*abs(slip))) - C3*abs(slip))*_sign(slip)
+    _d0_mu = _d0_slip*(-C3*_sign(slip) + C1*C2*math.exp(-C2*abs(slip))*_sign(slip))*_sign(slip)
+    _d1_mu = _d1_slip*(-C3*_sign(slip) + C1*C2*math.exp(-C2*abs(slip))*_sign(slip))*_sign(slip)
+    F_z = g*(m_w + (1/4)*m_c)
+    F_x = F_z*mu
+    _d0_F_x = F_z*_d0_mu
+    _d1_F_x = F_z*_d1_mu
+    drag__e = body__f*c_aero*abs(body__f)
+    _d0_drag__e = _d0_body__f*(c_aero*abs(body__f) + body__f*c_aero*_sign(body__f))
+    tyre_wheel__e = F_x*r_w
+    _d0_tyre_wheel__e = _d0_F_x*r_w
+    _d1_tyre_wheel__e = _d1_F_x*r_w
+    S = slip - sigma_des
+    sat_S = (1/2)*abs(1 + S/phi) - (1/2)*abs(-1 + S/phi)
+    _d0_sat_S = (1/2)*_d0_slip*_sign(1 + S/phi)/phi - (1/2)*_d0_slip*_sign(-1 + S/phi)/phi
+    _d1_sat_S = (1/2)*_d1_slip*_sign(1 + S/phi)/phi - (1/2)*_d1_slip*_sign(-1 + S/phi)/phi
+    mu_hat = mu*mu_hat_scale
+    _d0_mu_hat = _d0_mu*mu_hat_scale
+    _d1_mu_hat = _d1_mu*mu_hat_scale
+    q_eq = J_w*((1 - slip)*(F_z*mu_hat + c_aero*body__f**2)/(m_w + (1/4)*m_c) + F_z*mu_hat*r_w**2/J_w)/r_w
+    _d0_q_eq = J_w*_d0_mu_hat*(F_z*r_w**2/J_w + F_z*(1 - slip)/(m_w + (1/4)*m_c))/r_w - J_w*_d0_slip*(F_z*mu_hat + c_aero*body__f**2)/(r_w*(m_w + (1/4)*m_c)) + 2*J_w*_d0_body__f*body__f*c_aero*(1 - slip)/(r_w*(m_w + (1/4)*m_c))
+    _d1_q_eq = J_w*_d1_mu_hat*(F_z*r_w**2/J_w + F_z*(1 - slip)/(m_w + (1/4)*m_c))/r_w - J_w*_d1_slip*(F_z*mu_hat + c_aero*body__f**2)/(r_w*(m_w + (1/4)*m_c))
+    tau_smc = q_eq - J_w*body__f*eta*sat_S/r_w
+    _d0_tau_smc = _d0_q_eq - J_w*_d0_body__f*eta*sat_S/r_w - J_w*_d0_sat_S*body__f*eta/r_w
+    _d1_tau_smc = _d1_q_eq - J_w*_d1_sat_S*body__f*eta/r_w
+    tau_b = ((tau_smc) if (smc > 0.5) else (tau_init))
+    _d0_tau_b = _d0_tau_smc*(((1) if (smc > 0.5) else (0)))
+    _d1_tau_b = _d1_tau_smc*(((1) if (smc > 0.5) else (0)))
+    brake__e = tau_b*wheel__f/math.sqrt(w_eps**2 + wheel__f**2)
+    _d0_brake__e = _d0_tau_b*wheel__f/math.sqrt(w_eps**2 + wheel__f**2)
+    _d1_brake__e = _d1_wheel__f*(tau_b/math.sqrt(w_eps**2 + wheel__f**2) - tau_b*wheel__f**2/(w_eps**2 + wheel__f**2)**(3/2)) + _d1_tau_b*wheel__f/math.sqrt(w_eps**2 + wheel__f**2)
+    _v = [
+        _d0_tyre_wheel__e*wheel__f - F_x*_d0_body__f - _d0_F_x*body__f, _d0_body__f*drag__e + _d0_brake__e*wheel__f + _d0_drag__e*body__f, _d1_tyre_wheel__e*wheel__f + _d1_wheel__f*tyre_wheel__e - _d1_F_x*body__f, _d1_brake__e*wheel__f + _d1_wheel__f*brake__e,
+    ]
+    return numpy.array(_v, dtype=float)
+
+
+def audit_jac(t, x, u, p):
+    """∂(supplied, dissipated power)/∂x: dense array 2 × 3."""
+    _J = numpy.zeros(AUDIT_JAC_SHAPE)
+    _J[_AUDIT_JAC_ROWS, _AUDIT_JAC_COLS] = audit_jac_values(t, x, u, p)
+    return _J
 
 
 def audit_powers(t, x, u, p):
@@ -251,14 +350,14 @@ def audit_powers(t, x, u, p):
     m_w, m_c, g, J_w, r_w, c_aero, C1, C2, C3, tau_init, sigma_des, _, eta, phi, mu_hat_scale, v_eps, w_eps, _ = p
     body__f = body__p/(m_w + (1/4)*m_c)
     wheel__f = wheel__p/J_w
-    slip = (body__f - r_w*wheel__f)*((1/body__f) if (body__f > v_eps) else (1/v_eps))
+    slip = (body__f - r_w*wheel__f)*(((1/body__f) if (body__f > v_eps) else (1/v_eps)))
     mu = (C1*(1 - math.exp(-C2*abs(slip))) - C3*abs(slip))*_sign(slip)
     F_z = g*(m_w + (1/4)*m_c)
     F_x = F_z*mu
     drag__e = body__f*c_aero*abs(body__f)
     tyre_wheel__e = F_x*r_w
     S = slip - sigma_des
-    sat_S = (1/2)*abs(1 + S/phi) - 1/2*abs(-1 + S/phi)
+    sat_S = (1/2)*abs(1 + S/phi) - (1/2)*abs(-1 + S/phi)
     mu_hat = mu*mu_hat_scale
     q_eq = J_w*((1 - slip)*(F_z*mu_hat + c_aero*body__f**2)/(m_w + (1/4)*m_c) + F_z*mu_hat*r_w**2/J_w)/r_w
     tau_smc = q_eq - J_w*body__f*eta*sat_S/r_w
@@ -280,7 +379,7 @@ def event_guards(t, x, u, p):
     m_w, m_c, _, J_w, r_w, _, _, _, _, _, _, sigma_on, _, _, _, v_eps, _, v_stop = p
     body__f = body__p/(m_w + (1/4)*m_c)
     wheel__f = wheel__p/J_w
-    slip = (body__f - r_w*wheel__f)*((1/body__f) if (body__f > v_eps) else (1/v_eps))
+    slip = (body__f - r_w*wheel__f)*(((1/body__f) if (body__f > v_eps) else (1/v_eps)))
     return (slip - sigma_on, body__f - v_stop)
 
 

@@ -8,6 +8,7 @@
 #
 #     dx/dt = rhs(t, x, u, p)      state derivatives
 #     jac(t, x, u, p)              ∂rhs/∂x (dense, n × n)
+#     jac_values(t, x, u, p)       ∂rhs/∂x, nonzero entries in the CSC pattern JAC_INDPTR, JAC_INDICES
 #     signals(t, X, U, p)          every effort and flow over a time grid (X: n × m)
 #
 # State vector x:
@@ -134,13 +135,35 @@ def rhs(t, x, u, p):
     return numpy.array([b4__e])
 
 
-def jac(t, x, u, p):
-    """Jacobian ∂(dx/dt)/∂x, derived symbolically."""
+JAC_SHAPE = (1, 1)
+JAC_INDPTR = (0, 1)
+JAC_INDICES = (0,)
+_JAC_ROWS = numpy.array(JAC_INDICES, dtype=numpy.intp)
+_JAC_COLS = numpy.repeat(numpy.arange(1), numpy.diff(JAC_INDPTR))
+
+
+def jac_values(t, x, u, p):
+    """∂(dx/dt)/∂x, derived symbolically: the nonzero entries in the CSC order of JAC_INDPTR, JAC_INDICES."""
     turbine__p, = x
     omega_p, _, locked = u
     J_T, _, T_lc, w_s = p
-    _J = numpy.zeros((1, 1))
-    _J[0, 0] = ((-T_lc*(1 - math.tanh((omega_p - turbine__p/J_T)/w_s)**2)/(J_T*w_s)) if (locked > 0.5) else (omega_p*_dtable1(turbine__p/(J_T*omega_p))/(J_T*_table0(turbine__p/(J_T*omega_p))**2) - 2*omega_p*_table1(turbine__p/(J_T*omega_p))*_dtable0(turbine__p/(J_T*omega_p))/(J_T*_table0(turbine__p/(J_T*omega_p))**3)))
+    turbine__f = turbine__p/J_T
+    _d0_turbine__f = 1/J_T
+    phi_K = _table0(turbine__f/omega_p)
+    _d0_phi_K = _d0_turbine__f*(_dtable0(turbine__f/omega_p))/omega_p
+    phi_T = _table1(turbine__f/omega_p)
+    _d0_phi_T = _d0_turbine__f*(_dtable1(turbine__f/omega_p))/omega_p
+    _d0_coupling__out__e = _d0_phi_K*(((0) if (locked > 0.5) else (-2*phi_T*omega_p**2/phi_K**3))) + _d0_phi_T*(((0) if (locked > 0.5) else (omega_p**2/phi_K**2))) + _d0_turbine__f*(((-T_lc*(1 - math.tanh((omega_p - turbine__f)/w_s)**2)/w_s) if (locked > 0.5) else (0)))
+    _v = [
+        _d0_coupling__out__e,
+    ]
+    return numpy.array(_v, dtype=float)
+
+
+def jac(t, x, u, p):
+    """∂(dx/dt)/∂x, derived symbolically: dense array 1 × 1."""
+    _J = numpy.zeros(JAC_SHAPE)
+    _J[_JAC_ROWS, _JAC_COLS] = jac_values(t, x, u, p)
     return _J
 
 
@@ -226,15 +249,38 @@ def powers(t, _X, _U, p):
     }
 
 
-def audit_jac(t, x, u, p):
-    """∂(supplied, dissipated power)/∂x: array (2, n)."""
+AUDIT_JAC_SHAPE = (2, 1)
+AUDIT_JAC_INDPTR = (0, 2)
+AUDIT_JAC_INDICES = (0, 1)
+_AUDIT_JAC_ROWS = numpy.array(AUDIT_JAC_INDICES, dtype=numpy.intp)
+_AUDIT_JAC_COLS = numpy.repeat(numpy.arange(1), numpy.diff(AUDIT_JAC_INDPTR))
+
+
+def audit_jac_values(t, x, u, p):
+    """∂(supplied, dissipated power)/∂x: the nonzero entries in the CSC order of AUDIT_JAC_INDPTR, AUDIT_JAC_INDICES."""
     turbine__p, = x
     omega_p, T_load, locked = u
     J_T, _, T_lc, w_s = p
-    _A = numpy.zeros((2, 1))
-    _A[0, 0] = omega_p*((-T_lc*(1 - math.tanh((omega_p - turbine__p/J_T)/w_s)**2)/(J_T*w_s)) if (locked > 0.5) else (-2*omega_p*_dtable0(turbine__p/(J_T*omega_p))/(J_T*_table0(turbine__p/(J_T*omega_p))**3))) - T_load/J_T
-    _A[1, 0] = omega_p*((-T_lc*(1 - math.tanh((omega_p - turbine__p/J_T)/w_s)**2)/(J_T*w_s)) if (locked > 0.5) else (-2*omega_p*_dtable0(turbine__p/(J_T*omega_p))/(J_T*_table0(turbine__p/(J_T*omega_p))**3))) - ((T_lc*math.tanh((omega_p - turbine__p/J_T)/w_s)) if (locked > 0.5) else (omega_p**2*_table1(turbine__p/(J_T*omega_p))/_table0(turbine__p/(J_T*omega_p))**2))/J_T - turbine__p*((-T_lc*(1 - math.tanh((omega_p - turbine__p/J_T)/w_s)**2)/(J_T*w_s)) if (locked > 0.5) else (omega_p*_dtable1(turbine__p/(J_T*omega_p))/(J_T*_table0(turbine__p/(J_T*omega_p))**2) - 2*omega_p*_table1(turbine__p/(J_T*omega_p))*_dtable0(turbine__p/(J_T*omega_p))/(J_T*_table0(turbine__p/(J_T*omega_p))**3)))/J_T
-    return _A
+    turbine__f = turbine__p/J_T
+    _d0_turbine__f = 1/J_T
+    phi_K = _table0(turbine__f/omega_p)
+    _d0_phi_K = _d0_turbine__f*(_dtable0(turbine__f/omega_p))/omega_p
+    _d0_coupling__in__e = _d0_phi_K*(((0) if (locked > 0.5) else (-2*omega_p**2/phi_K**3))) + _d0_turbine__f*(((-T_lc*(1 - math.tanh((omega_p - turbine__f)/w_s)**2)/w_s) if (locked > 0.5) else (0)))
+    phi_T = _table1(turbine__f/omega_p)
+    _d0_phi_T = _d0_turbine__f*(_dtable1(turbine__f/omega_p))/omega_p
+    coupling__out__e = ((T_lc*math.tanh((omega_p - turbine__f)/w_s)) if (locked > 0.5) else (phi_T*omega_p**2/phi_K**2))
+    _d0_coupling__out__e = _d0_phi_K*(((0) if (locked > 0.5) else (-2*phi_T*omega_p**2/phi_K**3))) + _d0_phi_T*(((0) if (locked > 0.5) else (omega_p**2/phi_K**2))) + _d0_turbine__f*(((-T_lc*(1 - math.tanh((omega_p - turbine__f)/w_s)**2)/w_s) if (locked > 0.5) else (0)))
+    _v = [
+        _d0_coupling__in__e*omega_p - T_load*_d0_turbine__f, _d0_coupling__in__e*omega_p - _d0_coupling__out__e*turbine__f - _d0_turbine__f*coupling__out__e,
+    ]
+    return numpy.array(_v, dtype=float)
+
+
+def audit_jac(t, x, u, p):
+    """∂(supplied, dissipated power)/∂x: dense array 2 × 1."""
+    _J = numpy.zeros(AUDIT_JAC_SHAPE)
+    _J[_AUDIT_JAC_ROWS, _AUDIT_JAC_COLS] = audit_jac_values(t, x, u, p)
+    return _J
 
 
 def audit_powers(t, x, u, p):
