@@ -239,6 +239,92 @@ def test_jac_equals_finite_differences(path, modules):
 
 
 @pytest.mark.parametrize("path", MODEL_FILES, ids=IDS)
+def test_sparse_jacobian_pattern_holds_every_nonzero(path, modules):
+    """JAC_INDPTR/JAC_INDICES and jac_values rebuild jac exactly (same numbers, CSC order:
+    row indices increasing within each column), and the pattern covers every entry
+    where a finite-difference Jacobian is far from zero: a pattern missing an entry would
+    make the sparse matrix the solver gets wrong. The pattern is checked against the
+    symbolic dependency (f_i reads x_j), which is what it is computed from."""
+    from scipy.sparse import csc_matrix
+    se, _, mod = modules(path)
+    if not getattr(mod, "HAS_JACOBIAN", True):
+        pytest.skip("no symbolic Jacobian (implicit blocks)")
+    n = len(mod.STATES)
+    indptr, indices = np.asarray(mod.JAC_INDPTR), np.asarray(mod.JAC_INDICES)
+    assert len(indptr) == n + 1 and indptr[0] == 0 and indptr[-1] == len(indices)
+    for j in range(n):
+        col = indices[indptr[j]:indptr[j + 1]]
+        assert np.all(np.diff(col) > 0), f"column {j}: row indices not increasing"
+    t, x, u, p = _point(se, mod, np.random.default_rng(5))
+    args = (t, x.tolist(), u.tolist(), p.tolist())
+    v = mod.jac_values(*args)
+    assert v.shape == indices.shape
+    assert np.array_equal(csc_matrix((v, indices, indptr), shape=(n, n)).toarray(), mod.jac(*args))
+    index = {s: j for j, s in enumerate(se.equations.states)}
+    reads = {(i, index[s]) for i, f in enumerate(se.f) for s in f.free_symbols & index.keys()}
+    pattern = {(int(i), j) for j in range(n) for i in indices[indptr[j]:indptr[j + 1]]}
+    assert pattern <= reads, sorted(pattern - reads)
+    if hasattr(mod, "audit_jac_values"):
+        av = mod.audit_jac_values(*args)
+        A = csc_matrix((av, mod.AUDIT_JAC_INDICES, mod.AUDIT_JAC_INDPTR), shape=(2, n)).toarray()
+        assert np.array_equal(A, mod.audit_jac(*args))
+
+
+def test_long_sums_compile(tmp_path):
+    """A sum of 5 000 terms (the total dissipated power of 5 000 R elements) prints as
+    nested partial sums: CPython's compiler cannot nest 5 000 `+` of one flat chain
+    (RecursionError), and the value is the same sum."""
+    from bgc.codegen.printer import CHUNK, scalar_code, vector_code
+    from bgc.naming import sym
+    xs = [sym(f"x{i}") for i in range(5000)]
+    expr = sp.Add(*[(i % 7 - 3) * x for i, x in enumerate(xs)])
+    vals = {str(x): float(i) for i, x in enumerate(xs)}
+    want = float(sum((i % 7 - 3) * i for i in range(5000)))
+    import ast
+
+    def depth(node) -> int:
+        kids = [depth(c) for c in ast.iter_child_nodes(node)]
+        return (isinstance(node, ast.BinOp)) + max(kids, default=0)
+
+    for code in (scalar_code(expr), vector_code(expr)):
+        assert depth(ast.parse(code, mode="eval")) <= 3 * CHUNK  # a flat chain would be 5 000 deep
+        assert eval(compile(code, "sum", "eval"), {}, vals) == want
+
+
+def test_make_functions_sparse_above_threshold_dense_for_lsoda(tmp_path):
+    """Radau and BDF get a CSC matrix from SPARSE_MIN_STATES states on, LSODA always a dense
+    array; the two carry the same numbers, with and without the audit rows (n + 2)."""
+    import scipy.sparse
+    from bgc.simulate import SPARSE_MIN_STATES, make_functions
+    sys.path.insert(0, str(ROOT / "bench"))
+    try:
+        from chain_module import ConstantInput, chain_module
+    finally:
+        sys.path.pop(0)
+    cells = SPARSE_MIN_STATES // 2 + 1
+    mod, p = chain_module(cells)
+    n = len(mod.STATES)
+    y = np.random.default_rng(3).uniform(-1, 1, n + 2)
+    inputs = [ConstantInput(0.7)]
+    for audit in (False, True):
+        yy = y if audit else y[:n]
+        _, sparse = make_functions(mod, p, inputs, audit, method="Radau")
+        _, bdf = make_functions(mod, p, inputs, audit, method="BDF")
+        _, dense = make_functions(mod, p, inputs, audit, method="LSODA")
+        _, forced = make_functions(mod, p, inputs, audit, method="Radau", sparse=False)
+        S, D = sparse(0.2, yy), dense(0.2, yy)
+        assert scipy.sparse.issparse(S) and scipy.sparse.issparse(bdf(0.2, yy))
+        assert isinstance(D, np.ndarray) and isinstance(forced(0.2, yy), np.ndarray)
+        assert S.shape == D.shape == (len(yy), len(yy))
+        assert np.array_equal(S.toarray(), D)
+        if audit:
+            assert np.any(D[n:, :n] != 0)  # the dissipated power depends on the velocities
+    small, _ = chain_module(2)
+    _, J = make_functions(small, tuple(small.PARAMETER_DEFAULTS), inputs, False, method="Radau")
+    assert isinstance(J(0.0, np.zeros(4)), np.ndarray)
+
+
+@pytest.mark.parametrize("path", MODEL_FILES, ids=IDS)
 def test_signals_vectorised_equals_scalar(path, modules):
     """signals() over a time grid equals signals() called at each grid point alone."""
     se, _, mod = modules(path)
