@@ -2,6 +2,18 @@
 
 The module evaluates the sorted causal assignments (aliases folded away), which
 keeps generated code linear in model size and every intermediate computed once.
+The Jacobians (∂rhs/∂x and ∂(audit powers)/∂x) are sparse: their CSC pattern is
+fixed here (JAC_INDPTR, JAC_INDICES) and jac_values evaluates the nonzero entries
+in forward mode over the same assignments (reduce.forward_jacobian), so shared
+subexpressions are computed once there too; jac() scatters them into a dense array
+for small systems and standalone users. scipy.sparse is left to the simulator.
+
+Why the code stays scalar, straight-line Python rather than vectorised over
+repeated cells: every assignment is a named bond or element variable that results,
+the audit and the controllers read, and proving cells identical after causality
+and substitution is a pass of its own. The price, measured by bench/chain_rhs.py
+at 100 chain cells: about 3× hand-written `A @ x` per call, 2× end to end with
+RK45; for stiff models the sparse Jacobian, not the right-hand side, dominates.
 """
 from __future__ import annotations
 
