@@ -10,6 +10,8 @@ symbolically here, a nonlinear one is reported.
 """
 from __future__ import annotations
 
+from functools import lru_cache
+
 import sympy as sp
 
 from ..elements import REGISTRY
@@ -361,9 +363,10 @@ def derive_equations(causal: CausalGraph) -> tuple[EquationSet | None, list[Diag
     return eqset, diags
 
 
+@lru_cache(maxsize=4096)
 def _tidy(expr: sp.Expr, limit: int = 200) -> sp.Expr:
     """A linear loop's solution factored, when small (bounded by count_ops) and when that
-    makes it shorter."""
+    makes it shorter. Memoised: variants of one model (and shared submodels) repeat loops."""
     if sp.count_ops(expr) >= limit:
         return expr
     try:
