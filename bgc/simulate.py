@@ -435,7 +435,10 @@ def make_functions(mod, params, inputs, audit: bool, hybrid: Hybrid | None = Non
         return [s(t) for s in scalars]
 
     if not audit:
-        if not scalars:
+        if getattr(mod, "LINEAR", False):  # the matrix form takes the array as it is
+            def fun(t, y):
+                return rhs(t, y, u_of(t), p)
+        elif not scalars:
             def fun(t, y):
                 return rhs(t, y.tolist(), (), p)
         elif len(scalars) == 1:

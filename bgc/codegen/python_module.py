@@ -190,6 +190,90 @@ def _block_functions(b: ImplicitBlock) -> list[str]:
     return out
 
 
+LINEAR_MIN_STATES = 64   # from this many states a model linear in its states gets the matrix form
+
+
+def _linear_in(expr, xdep: set) -> bool:
+    """Whether expr is linear in the symbols of xdep (structurally: sums, and products with
+    exactly one factor that depends on them). Conservative: False when unsure."""
+    if not (expr.free_symbols & xdep):
+        return True
+    if expr.is_Symbol:
+        return True
+    if expr.is_Add:
+        return all(_linear_in(a, xdep) for a in expr.args)
+    if expr.is_Mul:
+        dep = [a for a in expr.args if a.free_symbols & xdep]
+        return len(dep) == 1 and _linear_in(dep[0], xdep)
+    return False
+
+
+def _affine_rhs(se, body, states, inputs, params, unpack) -> list[str] | None:
+    """dx/dt = A(p)·x + g(t, u, p) for a model linear in its states, or None.
+
+    Straight-line scalar code costs about 100 ns per assignment; for a large linear model
+    (a chain of cells) one sparse product with the constant Jacobian is several times
+    cheaper (bench/chain_rhs.py). A's values come from jac_values at x = 0 (they do not
+    depend on x, u or t), computed once per parameter vector; g is the rhs with the states
+    set to zero, which for such models keeps only the input terms.
+    """
+    if not se.has_jacobian or se.blocks or not se.jacobian:
+        return None
+    xdep = {sym(v) for v in states}
+    for a in body:
+        if a.expr.free_symbols & xdep:
+            if not _linear_in(a.expr, xdep):
+                return None
+            xdep.add(a.target)
+    if not all(_linear_in(r, xdep) for r in se.rates):
+        return None
+    # A must not depend on the inputs, t or discrete variables: then it is A(p)
+    entries = [e for _, _, e in se.jacobian]
+    roots = set().union(*[e.free_symbols for e in entries])
+    jbody = _needed(se.jac_items, roots)
+    reads = roots | set().union(*[_free(a) for a in jbody]) if jbody else roots
+    targets = {a.target for a in jbody}
+    if (reads - targets) - {sym(v) for v in params}:
+        return None
+    zero = {sym(v): sp.Integer(0) for v in states}
+    g_items = []
+    for a in body:
+        e = a.expr.xreplace(zero)
+        if e.is_Number:
+            zero[a.target] = e
+        else:
+            g_items.append(type(a)(a.target, e, a.origin))
+    g = [(i, r.xreplace(zero)) for i, r in enumerate(se.rates)]
+    g = [(i, r) for i, r in g if r != 0]
+    groots = set().union(*[r.free_symbols for _, r in g]) if g else set()
+    gbody = _needed(g_items, groots)
+    gused = groots | set().union(*[_free(a) for a in gbody]) if gbody else groots
+    n = len(states)
+    out = ["_A_VALUES = {}   # parameter vector -> values of the constant Jacobian", "", "",
+           "def _a_values(p):",
+           '    """Values of A = ∂(dx/dt)/∂x (constant: the model is linear in its states), per parameter vector."""',
+           "    key = tuple(p)",
+           "    v = _A_VALUES.get(key)",
+           "    if v is None:",
+           "        _A_VALUES.clear()",
+           f"        v = _A_VALUES[key] = jac_values(0.0, [0.0] * {n}, [0.0] * len(INPUTS + DISCRETE), key)",
+           "    return v", "", "",
+           "def rhs(t, x, u, p):",
+           '    """State derivatives dx/dt = A·x + g(t, u, p); x, u, p are sequences of floats in the orders above.',
+           "",
+           "    The model is linear in its states: A is the constant Jacobian (pattern JAC_INDPTR,",
+           '    JAC_INDICES), g what the rates are with all states zero."""',
+           "    x = numpy.asarray(x, dtype=float)",
+           f"    _dx = numpy.bincount(_JAC_ROWS, _a_values(p) * x[_JAC_COLS], {n})"]
+    out += unpack([v if sym(v) in gused else "_" for v in inputs], "u")
+    out += unpack([v if sym(v) in gused else "_" for v in params], "p")
+    out += _lines(gbody, scalar_code)
+    for i, r in g:
+        out.append(f"    _dx[{i}] += {scalar_code(r)}")
+    out += ["    return _dx", "", ""]
+    return out
+
+
 def _values_list(exprs, indent="    ") -> list[str]:
     """`_v = [...]` over many lines, in chunks (one huge literal line is hard to read and diff)."""
     out = [f"{indent}_v = ["]
@@ -321,14 +405,20 @@ def generate_module(se: StateEquations, model_sha256: str = "", source_file: str
             out += _block_functions(b)
     out += ["", ""]
     # rhs
-    out.append("def rhs(t, x, u, p):")
-    out.append('    """State derivatives dx/dt; x, u, p are sequences of floats in the orders above."""')
-    out += unpack(used_names(states), "x")
-    out += unpack(used_names(inputs), "u")
-    out += unpack(used_names(params), "p")
-    out += _lines(body, scalar_code)
-    out.append("    return numpy.array([" + ", ".join(scalar_code(r) for r in se.rates) + "])")
+    affine = _affine_rhs(se, body, states, inputs, params, unpack) if n >= LINEAR_MIN_STATES else None
+    out.append(f"LINEAR = {affine is not None!r}")
     out += ["", ""]
+    if affine is not None:
+        out += affine
+    else:
+        out.append("def rhs(t, x, u, p):")
+        out.append('    """State derivatives dx/dt; x, u, p are sequences of floats in the orders above."""')
+        out += unpack(used_names(states), "x")
+        out += unpack(used_names(inputs), "u")
+        out += unpack(used_names(params), "p")
+        out += _lines(body, scalar_code)
+        out.append("    return numpy.array([" + ", ".join(scalar_code(r) for r in se.rates) + "])")
+        out += ["", ""]
     # jacobian: sparse, pattern fixed here (CSC order), values by jac_values; jac is dense
     out += _sparse_jacobian("jac", "JAC", se.jacobian, (n, n), se, states, inputs, params, unpack,
                             "∂(dx/dt)/∂x, derived symbolically" if se.has_jacobian else

@@ -291,6 +291,42 @@ def test_long_sums_compile(tmp_path):
         assert eval(compile(code, "sum", "eval"), {}, vals) == want
 
 
+def test_large_linear_model_gets_the_matrix_form(tmp_path):
+    """A chain of 40 cells (80 states) is linear in its states: rhs is A·x + g(t, u, p)
+    and equals the reduced equations se.f at a random point (tolerance as in
+    test_rhs_equals_reduced_symbolic_f: 1e-12 relative to the largest rate, the sums are
+    short); the same chain with a Coulomb term (sign of a velocity, slope zero) is not
+    linear and keeps the scalar form."""
+    from bgc.codegen.python_module import LINEAR_MIN_STATES
+    sys.path.insert(0, str(ROOT / "bench"))
+    try:
+        from compile_scaling import chain_model
+    finally:
+        sys.path.pop(0)
+    for coulomb in (False, True):
+        text = chain_model(40)
+        if coulomb:
+            text = text.replace("c1: {type: R, resistance: c}", "c1: {type: R, effort: 'c*f + sign(f)'}")
+        path = tmp_path / f"chain40_{coulomb}.yaml"
+        path.write_text(text, encoding="utf-8")
+        se = bgc.compile_model(path)
+        assert len(se.equations.states) >= LINEAR_MIN_STATES
+        f = tmp_path / f"gen_chain40_{coulomb}.py"
+        f.write_text(generate_module(se).source, encoding="utf-8")
+        mod = import_source(f, f"gen_chain40_{coulomb}")
+        assert mod.LINEAR is (not coulomb)
+        rng = np.random.default_rng(7)
+        t, x, u, p = _point(se, mod, rng)
+        vals = _subs(se, mod, t, x, u, p)
+        want = np.array([_symbolic(e, vals) for e in se.f])
+        got = mod.rhs(t, x.tolist(), u.tolist(), p.tolist())
+        assert np.all(np.abs(got - want) <= 1e-12 * np.max(np.abs(want))), np.max(np.abs(got - want))
+        p2 = p * 1.5   # a new parameter vector: A is recomputed, not reused
+        want2 = np.array([_symbolic(e, _subs(se, mod, t, x, u, p2)) for e in se.f])
+        got2 = mod.rhs(t, x, u, p2)
+        assert np.all(np.abs(got2 - want2) <= 1e-12 * np.max(np.abs(want2)))
+
+
 def test_make_functions_sparse_above_threshold_dense_for_lsoda(tmp_path):
     """Radau and BDF get a CSC matrix from SPARSE_MIN_STATES states on, LSODA always a dense
     array; the two carry the same numbers, with and without the audit rows (n + 2)."""

@@ -114,6 +114,9 @@ def _sign(v):
 
 
 
+LINEAR = False
+
+
 def rhs(t, x, u, p):
     """State derivatives dx/dt; x, u, p are sequences of floats in the orders above."""
     car__body__p, fl__wheel__p, fr__wheel__p, rl__wheel__p, rr__wheel__p, _ = x

@@ -92,6 +92,9 @@ def _sign(v):
 
 
 
+LINEAR = False
+
+
 def rhs(t, x, u, p):
     """State derivatives dx/dt; x, u, p are sequences of floats in the orders above."""
     tyre__q, axle__p, chamber_1__m__q, chamber_1__V__q, chamber_2__m__q, chamber_2__V__q, accumulator__q, body__p, _, u_r__y, u_e__y = x

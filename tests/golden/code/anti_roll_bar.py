@@ -75,6 +75,9 @@ def _sign(v):
 
 
 
+LINEAR = False
+
+
 def rhs(t, x, u, p):
     """State derivatives dx/dt; x, u, p are sequences of floats in the orders above."""
     tyre_L__q, wheel_L__p, spring_L__q, tyre_R__q, wheel_R__p, spring_R__q, body__p, body_roll__p, bar__q, body_roll__q = x

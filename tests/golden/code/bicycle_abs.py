@@ -96,6 +96,9 @@ def _sign(v):
 
 
 
+LINEAR = False
+
+
 def rhs(t, x, u, p):
     """State derivatives dx/dt; x, u, p are sequences of floats in the orders above."""
     body_x__p, body_y__p, body_yaw__p, wheel_f__p, wheel_r__p, _, _, yaw_rate__q, speed_ctrl__i, speed_ctrl__d = x

@@ -67,6 +67,9 @@ def _sign(v):
 
 
 
+LINEAR = False
+
+
 def rhs(t, x, u, p):
     """State derivatives dx/dt; x, u, p are sequences of floats in the orders above."""
     chamber__m__q, chamber__V__q, chamber__E__q = x

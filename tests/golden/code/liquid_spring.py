@@ -66,6 +66,9 @@ def _sign(v):
 
 
 
+LINEAR = False
+
+
 def rhs(t, x, u, p):
     """State derivatives dx/dt; x, u, p are sequences of floats in the orders above."""
     chamber_1__m__q, chamber_1__V__q, chamber_2__m__q, chamber_2__V__q = x

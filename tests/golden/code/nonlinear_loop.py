@@ -125,6 +125,9 @@ def _block0(L__f, R1_val, g2, h2, v_s):
     return _newton(_block0_residual, _block0_jacobian, _block0_guess, (L__f, R1_val, g2, h2, v_s), 'R1, R2')
 
 
+LINEAR = False
+
+
 def rhs(t, x, u, p):
     """State derivatives dx/dt; x, u, p are sequences of floats in the orders above."""
     L__p, = x

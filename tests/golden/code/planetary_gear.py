@@ -63,6 +63,9 @@ def _sign(v):
 
 
 
+LINEAR = False
+
+
 def rhs(t, x, u, p):
     """State derivatives dx/dt; x, u, p are sequences of floats in the orders above."""
     sun__p, ring__p = x

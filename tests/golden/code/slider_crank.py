@@ -61,6 +61,9 @@ def _sign(v):
 
 
 
+LINEAR = False
+
+
 def rhs(t, x, u, p):
     """State derivatives dx/dt; x, u, p are sequences of floats in the orders above."""
     flywheel__p, flywheel__q = x

@@ -123,6 +123,9 @@ def _vdtable1(x): return _each(_dtable1, x)
 
 
 
+LINEAR = False
+
+
 def rhs(t, x, u, p):
     """State derivatives dx/dt; x, u, p are sequences of floats in the orders above."""
     turbine__p, = x
