@@ -8,11 +8,10 @@ column b, dx/dt = A @ x + b·u(t). Measured in one run: per call (timeit, median
 array), and RK45 end to end (solve_ivp, same tolerances, CPU time, median of
 --repeat interleaved runs). Targets: per call <= 1.5×, RK45 <= 1.3×.
 
-Why the generated code stays scalar straight-line Python rather than vectorised:
-bgc's assignments are per bond and per element (named, recorded, audited), and a
-cell ladder is only one of many repeated structures; a general vectoriser would
-have to prove cells identical after causality and parameter substitution. The
-measured ratio below shows what that leaves on the table at 100 cells.
+The chain is linear in its states, so the generated rhs has the matrix form
+A·x + g(t, u, p) (LINEAR = True in the module, A from its sparse Jacobian); the
+scalar straight-line form of nonlinear models costs about 100 ns per assignment
+(3.8× hand per call at 100 cells, 2.4× with RK45, measured before the matrix form).
 
 Usage: python bench/chain_rhs.py [--cells 100] [--t-end 10] [--repeat 5]
 """
@@ -61,6 +60,7 @@ def main() -> None:
             sol = solve_ivp(f, (0.0, args.t_end), np.zeros(n), method="RK45", rtol=1e-6, atol=1e-9)
             times[k].append(time.process_time() - t0)
     med = {k: statistics.median(v) for k, v in times.items()}
+    print(f"generated rhs in matrix form (LINEAR): {mod.LINEAR}")
     print(f"chain of {args.cells} cells ({n} states), RK45 0 … {args.t_end:g} s ({sol.nfev} rhs calls)")
     print(f"  per call: generated {1e6 * per['generated']:.1f} µs, hand A @ x {1e6 * per['hand']:.1f} µs, "
           f"ratio {per['generated'] / per['hand']:.2f} (target 1.5)")

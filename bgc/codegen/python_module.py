@@ -8,12 +8,16 @@ in forward mode over the same assignments (reduce.forward_jacobian), so shared
 subexpressions are computed once there too; jac() scatters them into a dense array
 for small systems and standalone users. scipy.sparse is left to the simulator.
 
-Why the code stays scalar, straight-line Python rather than vectorised over
-repeated cells: every assignment is a named bond or element variable that results,
-the audit and the controllers read, and proving cells identical after causality
-and substitution is a pass of its own. The price, measured by bench/chain_rhs.py
-at 100 chain cells: about 3× hand-written `A @ x` per call, 2× end to end with
-RK45; for stiff models the sparse Jacobian, not the right-hand side, dominates.
+Repeated structure: a large model that is linear in its states (a chain of cells)
+gets rhs = A·x + g(t, u, p), one sparse product with the constant Jacobian
+(_affine_rhs, from LINEAR_MIN_STATES states): bench/chain_rhs.py measures it against
+hand-written `A @ x` at 100 cells. Nonlinear models keep scalar straight-line code
+rather than loops over identical cells: every assignment is a named bond or element
+variable that results, the audit and the controllers read, and proving cells
+identical after causality and substitution would be a pass of its own; scalar code
+costs about 100 ns per assignment (3× hand `A @ x` per call at 100 cells before the
+matrix form), and for stiff models the sparse Jacobian, not the right-hand side,
+dominates.
 """
 from __future__ import annotations
 
