@@ -278,6 +278,47 @@ def _affine_rhs(se, body, states, inputs, params, unpack) -> list[str] | None:
     return out
 
 
+LAZY_MIN_STATES = 2000   # from this many states the grid functions are compiled on first use
+
+LAZY = '''
+
+def _compiled(name, source):
+    """Compile one of the functions kept as text below, replacing its stub in this module."""
+    exec(compile(source, f"{__name__}.{name}", "exec"), globals())
+    return globals()[name]
+'''
+
+
+def _lazy_functions(lines: list[str], names) -> list[str]:
+    """The functions `names` (evaluated over a time grid, after the integration) as source
+    text compiled on their first call, for large models: compiling Python costs CPython
+    about 60 bytes of memory per character of source, and these functions are half of a
+    large module; kept as text, importing the module for the integration does not pay
+    for them. The text is the same code a small model gets inline."""
+    out, k = [], 0
+    while k < len(lines):
+        line = lines[k]
+        name = next((f for f in names if line.startswith(f"def {f}(")), None)
+        if name is None:
+            out.append(line)
+            k += 1
+            continue
+        end = k + 1
+        while end < len(lines) and (not lines[end] or lines[end].startswith(" ")):
+            end += 1
+        body = lines[k:end]
+        while body and not body[-1]:
+            body.pop()
+        signature = line[len("def "):].rstrip(":")
+        args = signature[signature.index("(") + 1:signature.rindex(")")]
+        doc = body[1] if len(body) > 1 and body[1].lstrip().startswith('"""') else ""
+        out += [f"_{name.upper()}_SOURCE = {chr(10).join(body) + chr(10)!r}", "", "",
+                line, doc, f"    return _compiled({name!r}, _{name.upper()}_SOURCE)({args})", "", ""]
+        k = end
+    i = next(j for j, x in enumerate(out) if x.startswith("def _sign("))
+    return out[:i] + LAZY.split("\n")[1:] + ["", ""] + out[i:]
+
+
 def _values_list(exprs, indent="    ") -> list[str]:
     """`_v = [...]` over many lines, in chunks (one huge literal line is hard to read and diff)."""
     out = [f"{indent}_v = ["]
@@ -511,6 +552,8 @@ def generate_module(se: StateEquations, model_sha256: str = "", source_file: str
     out.append("")
     out += _hybrid(se, states, inputs, params, unpack)
     out.append("")
+    if n >= LAZY_MIN_STATES:
+        out = _lazy_functions(out, ("signals", "energies", "powers"))
     source = "\n".join(out)
     digest = hashlib.sha256(source.encode()).hexdigest()
     return GeneratedModule(g.name, source, digest, states, inputs, params)

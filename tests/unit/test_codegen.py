@@ -327,6 +327,27 @@ def test_large_linear_model_gets_the_matrix_form(tmp_path):
         assert np.all(np.abs(got2 - want2) <= 1e-12 * np.max(np.abs(want2)))
 
 
+def test_large_module_compiles_grid_functions_on_first_use(monkeypatch):
+    """From LAZY_MIN_STATES states signals, energies and powers are kept as source text and
+    compiled on their first call; they return exactly what the inline functions return."""
+    import bgc.codegen.python_module as pm
+    sys.path.insert(0, str(ROOT / "bench"))
+    try:
+        from chain_module import chain_module
+    finally:
+        sys.path.pop(0)
+    monkeypatch.setattr(pm, "LAZY_MIN_STATES", 10)
+    lazy, p = chain_module(6)
+    monkeypatch.setattr(pm, "LAZY_MIN_STATES", 10 ** 9)
+    inline, _ = chain_module(6)
+    assert isinstance(lazy._SIGNALS_SOURCE, str) and not hasattr(inline, "_SIGNALS_SOURCE")
+    rng = np.random.default_rng(2)
+    t, X, U = np.linspace(0.0, 1.0, 4), rng.uniform(-1, 1, (12, 4)), rng.uniform(-1, 1, (1, 4))
+    for name in ("signals", "energies", "powers", "signals"):   # twice: the compiled function stays
+        got, want = getattr(lazy, name)(t, X, U, p), getattr(inline, name)(t, X, U, p)
+        assert got.keys() == want.keys() and all(np.array_equal(got[k], want[k]) for k in want)
+
+
 def test_make_functions_sparse_above_threshold_dense_for_lsoda(tmp_path):
     """Radau and BDF get a CSC matrix from SPARSE_MIN_STATES states on, LSODA always a dense
     array; the two carry the same numbers, with and without the audit rows (n + 2)."""
