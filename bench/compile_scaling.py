@@ -7,7 +7,8 @@ peak memory of the whole run so far (ru_maxrss), the growth exponent of the tota
 between consecutive sizes (log t2/t1 / log N2/N1; 1.0 is linear), and, with
 --simulate, a short simulation of the compiled module (Radau with the sparse
 Jacobian, t = 0 … --t-end) to show that the module runs at that size.
-CPU time (process_time), not wall time: the machine may be shared.
+CPU time (process_time), not wall time: the machine may be shared. The GC thresholds
+are those the `bgc` command sets (bgc.cli.tune_gc; --default-gc for Python's own).
 Targets: 10 000 cells under 30 s CPU and 1.5 GiB; exponent <= 1.1 from 1 000 to 10 000.
 
 Usage: python bench/compile_scaling.py [--sizes 10 100 1000 3000 10000] [--repeat 1] [--simulate]
@@ -99,8 +100,12 @@ def main() -> None:
     ap.add_argument("--repeat", type=int, default=1)
     ap.add_argument("--simulate", action="store_true", help="also integrate each module briefly")
     ap.add_argument("--t-end", type=float, default=0.01)
+    ap.add_argument("--default-gc", action="store_true", help="keep Python's default GC thresholds")
     args = ap.parse_args()
     sys.setrecursionlimit(max(sys.getrecursionlimit(), 10_000))
+    if not args.default_gc:
+        from bgc.cli import tune_gc
+        tune_gc()   # as the `bgc` command does
     stages = ("check", "equations", "reduce", "codegen")
     print(f"{'N':>6} {'states':>7} " + " ".join(f"{s:>10}" for s in stages)
           + f" {'total':>10} {'peak MiB':>9} {'exponent':>9}   (CPU s, median of {args.repeat})")

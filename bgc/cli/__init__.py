@@ -56,8 +56,19 @@ from . import tyre as _tyre  # noqa: E402
 app.command("tyre-curves")(_tyre.tyre_curves)
 
 
+def tune_gc() -> None:
+    """Collect reference cycles less often: the compiler builds millions of small sympy objects
+    that live for the whole run and make no garbage cycles, and the default thresholds
+    (700, 10, 10) rescan them again and again: about 30 % of compiling a 2 000-cell chain
+    (bench/compile_scaling.py). One short-lived process per command, so a larger young
+    generation costs little memory."""
+    import gc
+    gc.set_threshold(50_000, 50, 100)
+
+
 def main(argv=None) -> int:
     """Console entry point: maps exceptions to exit codes (1 model, 2 usage, 3 internal)."""
+    tune_gc()
     args = list(argv if argv is not None else sys.argv[1:])
     debug = "--debug" in args
     try:
