@@ -398,11 +398,11 @@ def prepare(scenario_path: str | Path, overrides: dict | None = None, t_end: flo
 
 
 # From this many states on, Radau and BDF get the Jacobian as a scipy.sparse CSC matrix
-# (sparse LU); below it, dense. Measured with bench/stiff_chain.py --threshold (Radau and BDF,
-# chain cells of 2 states): at 20 states sparse and dense are within a few per cent of
-# each other, at 50 sparse is already faster, from 100 several times.
-SPARSE_MIN_STATES = 40
-SPARSE_METHODS = {"Radau", "BDF"}   # LSODA takes dense Jacobians only; explicit methods none
+# (sparse LU); below, dense. Measured with `bench/stiff_chain.py --threshold --repeat 3`
+# (CPU time, dense / sparse): Radau 1.15-1.23 at 10-40 states, 3.6 at 100, 12 at 400;
+# BDF 0.89-0.96 at 10-100 states (it factorises rarely, so the sparse bookkeeping shows),
+# 11 at 200, 50 at 400.
+SPARSE_MIN_STATES = {"Radau": 40, "BDF": 150}   # LSODA takes dense Jacobians only
 
 
 def make_functions(mod, params, inputs, audit: bool, hybrid: Hybrid | None = None, method: str = "Radau",
@@ -410,7 +410,7 @@ def make_functions(mod, params, inputs, audit: bool, hybrid: Hybrid | None = Non
     """(fun(t, y), jac(t, y) or None) for a generated module.
 
     jac is a scipy.sparse CSC matrix (the pattern the module exports, values from its
-    jac_values) for Radau and BDF from SPARSE_MIN_STATES states on, dense otherwise; `sparse`
+    jac_values) for Radau and BDF from SPARSE_MIN_STATES[method] states on, dense otherwise; `sparse`
     True/False forces either (benchmarks compare the two). With the energy audit the
     system has n + 2 states: the audit rows (∂ power/∂x) join the Jacobian, the audit
     columns are zero.
@@ -427,8 +427,8 @@ def make_functions(mod, params, inputs, audit: bool, hybrid: Hybrid | None = Non
     audit_values = getattr(mod, "audit_jac_values", None)
     size = n + 2 if audit else n
     if sparse is None:
-        sparse = method in SPARSE_METHODS and size >= SPARSE_MIN_STATES
-    sparse = bool(sparse) and method in SPARSE_METHODS and values is not None and (
+        sparse = size >= SPARSE_MIN_STATES.get(method, math.inf)
+    sparse = bool(sparse) and method in SPARSE_MIN_STATES and values is not None and (
         not audit or audit_jac is None or audit_values is not None)
 
     def u_of(t):

@@ -349,7 +349,7 @@ def test_large_module_compiles_grid_functions_on_first_use(monkeypatch):
 
 
 def test_make_functions_sparse_above_threshold_dense_for_lsoda(tmp_path):
-    """Radau and BDF get a CSC matrix from SPARSE_MIN_STATES states on, LSODA always a dense
+    """Radau and BDF get a CSC matrix from SPARSE_MIN_STATES[method] states on, LSODA always a dense
     array; the two carry the same numbers, with and without the audit rows (n + 2)."""
     import scipy.sparse
     from bgc.simulate import SPARSE_MIN_STATES, make_functions
@@ -358,7 +358,7 @@ def test_make_functions_sparse_above_threshold_dense_for_lsoda(tmp_path):
         from chain_module import ConstantInput, chain_module
     finally:
         sys.path.pop(0)
-    cells = SPARSE_MIN_STATES // 2 + 1
+    cells = max(SPARSE_MIN_STATES.values()) // 2 + 1
     mod, p = chain_module(cells)
     n = len(mod.STATES)
     y = np.random.default_rng(3).uniform(-1, 1, n + 2)
