@@ -4,13 +4,12 @@ __version__ = "0.1.0"
 import sys as _sys  # noqa: E402
 import types as _types  # noqa: E402
 
-from .api import check_model, compile_model, load_model  # noqa: E402
-
 __all__ = ["__version__", "check", "check_model", "compile_model", "load_model",
            "load", "simulate", "linearize"]
 
 # The notebook API (bgc.load, bgc.check, bgc.simulate, bgc.linearize) is imported on first use (PEP 562).
 _NOTEBOOK = frozenset({"load", "check", "simulate", "linearize", "Model", "Results", "Linearization"})
+_API = frozenset({"check_model", "compile_model", "load_model"})
 
 
 def __getattr__(name):
@@ -20,6 +19,11 @@ def __getattr__(name):
     if name in _NOTEBOOK:
         from . import notebook
         return getattr(notebook, name)
+    if name in _API:
+        # the compiler (sympy, pydantic) is imported on first use, so that `bgc --version`
+        # and the standalone parts (results, generated modules) start quickly
+        from . import api
+        return getattr(api, name)
     raise AttributeError(f"module 'bgc' has no attribute {name!r}")
 
 

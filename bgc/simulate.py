@@ -691,15 +691,48 @@ def run_limits(sc: ScenarioFile, end: float, n_signals: int, doc=None):
     return errors, warns
 
 
-def make_functions(mod, params, inputs, audit: bool, hybrid: Hybrid | None = None):
-    rhs, jac_fn, n = mod.rhs, mod.jac, len(mod.STATES)
+# From this many states on, Radau and BDF get the Jacobian as a scipy.sparse CSC matrix
+# (sparse LU); below, dense. Measured with `bench/stiff_chain.py --threshold --repeat 3`
+# (CPU time, dense / sparse): Radau 1.15-1.23 at 10-40 states, 3.6 at 100, 12 at 400;
+# BDF 0.89-0.96 at 10-100 states (it factorises rarely, so the sparse bookkeeping shows),
+# 11 at 200, 50 at 400.
+SPARSE_MIN_STATES = {"Radau": 40, "BDF": 150}   # LSODA takes dense Jacobians only
+
+
+def make_functions(mod, params, inputs, audit: bool, hybrid: Hybrid | None = None, method: str = "Radau",
+                   sparse: bool | None = None):
+    """(fun(t, y), jac(t, y) or None) for a generated module.
+
+    jac is a scipy.sparse CSC matrix (the pattern the module exports, values from its
+    jac_values) for Radau and BDF from SPARSE_MIN_STATES[method] states on, dense otherwise; `sparse`
+    True/False forces either (benchmarks compare the two). With the energy audit the
+    system has n + 2 states: the audit rows (∂ power/∂x) join the Jacobian, the audit
+    columns are zero.
+    """
+    rhs, n = mod.rhs, len(mod.STATES)
     p = tuple(params)
     scalars = [s.scalar for s in inputs]
     if hybrid is not None and hybrid.d:
         d = hybrid.d  # mutated in place by controllers and events
         scalars = scalars + [(lambda t, i=i: d[i]) for i in range(len(d))]
+    has_jac = getattr(mod, "HAS_JACOBIAN", True)
+    values = getattr(mod, "jac_values", None)
+    audit_jac = getattr(mod, "audit_jac", None)
+    audit_values = getattr(mod, "audit_jac_values", None)
+    size = n + 2 if audit else n
+    if sparse is None:
+        sparse = size >= SPARSE_MIN_STATES.get(method, math.inf)
+    sparse = bool(sparse) and method in SPARSE_MIN_STATES and values is not None and (
+        not audit or audit_jac is None or audit_values is not None)
+
+    def u_of(t):
+        return [s(t) for s in scalars]
+
     if not audit:
-        if not scalars:
+        if getattr(mod, "LINEAR", False):  # the matrix form takes the array as it is
+            def fun(t, y):
+                return rhs(t, y, u_of(t), p)
+        elif not scalars:
             def fun(t, y):
                 return rhs(t, y.tolist(), (), p)
         elif len(scalars) == 1:
@@ -709,29 +742,62 @@ def make_functions(mod, params, inputs, audit: bool, hybrid: Hybrid | None = Non
                 return rhs(t, y.tolist(), (u0(t),), p)
         else:
             def fun(t, y):
-                return rhs(t, y.tolist(), [s(t) for s in scalars], p)
+                return rhs(t, y.tolist(), u_of(t), p)
+        if not has_jac:
+            return fun, None
+        if sparse:
+            from scipy.sparse import csc_matrix
+            indptr = np.asarray(mod.JAC_INDPTR, dtype=np.int32)
+            indices = np.asarray(mod.JAC_INDICES, dtype=np.int32)
+
+            def jac(t, y):
+                return csc_matrix((values(t, y.tolist(), u_of(t), p), indices, indptr), shape=(n, n))
+            return fun, jac
+        jac_fn = mod.jac
 
         def jac(t, y):
-            return jac_fn(t, y.tolist(), [s(t) for s in scalars], p)
-        return fun, (jac if getattr(mod, "HAS_JACOBIAN", True) else None)
+            return jac_fn(t, y.tolist(), u_of(t), p)
+        return fun, jac
     powers = mod.audit_powers
 
     def fun(t, y):
         x = y[:n].tolist()
-        u = [s(t) for s in scalars]
-        ps, pd = powers(t, x, u, p)
-        return np.append(rhs(t, x, u, p), (ps, pd))
+        u = u_of(t)
+        return np.concatenate((rhs(t, x, u, p), powers(t, x, u, p)))
 
-    audit_jac = getattr(mod, "audit_jac", None)
+    if not has_jac:
+        return fun, None
+    if sparse:
+        from scipy.sparse import csc_matrix
+        # one CSC pattern for the (n + 2)² system: the state entries, then the audit rows,
+        # merged column by column once; each call permutes the two value vectors into it
+        cols = [np.repeat(np.arange(n), np.diff(mod.JAC_INDPTR))]
+        rows = [np.asarray(mod.JAC_INDICES, dtype=np.int64)]
+        if audit_values is not None:
+            cols.append(np.repeat(np.arange(n), np.diff(mod.AUDIT_JAC_INDPTR)))
+            rows.append(n + np.asarray(mod.AUDIT_JAC_INDICES, dtype=np.int64))
+        cols, rows = np.concatenate(cols), np.concatenate(rows)
+        perm = np.lexsort((rows, cols))
+        indices = rows[perm].astype(np.int32)
+        indptr = np.concatenate(([0], np.cumsum(np.bincount(cols, minlength=size)))).astype(np.int32)
+
+        def jac(t, y):
+            x, u = y[:n].tolist(), u_of(t)
+            v = values(t, x, u, p)
+            if audit_values is not None:
+                v = np.concatenate((v, audit_values(t, x, u, p)))
+            return csc_matrix((v[perm], indices, indptr), shape=(size, size))
+        return fun, jac
+    jac_fn = mod.jac
 
     def jac(t, y):
         J = np.zeros((n + 2, n + 2))
-        x, u = y[:n].tolist(), [s(t) for s in scalars]
+        x, u = y[:n].tolist(), u_of(t)
         J[:n, :n] = jac_fn(t, x, u, p)
         if audit_jac is not None:
             J[n:, :n] = audit_jac(t, x, u, p)
         return J
-    return fun, (jac if getattr(mod, "HAS_JACOBIAN", True) else None)
+    return fun, jac
 
 
 def _audit_finite_at_start(mod, prep: Prepared, hybrid) -> bool:
@@ -746,14 +812,6 @@ def _audit_finite_at_start(mod, prep: Prepared, hybrid) -> bool:
         return all(math.isfinite(v) for v in mod.audit_powers(t0, prep.x0.tolist(), u, tuple(prep.params)))
     except (ValueError, ZeroDivisionError, OverflowError):
         return False
-
-
-def _functions(mod, params, inputs, audit, hybrid, method):
-    """make_functions, told the solver method when it takes it (sparse or dense Jacobian)."""
-    import inspect
-    if "method" in inspect.signature(make_functions).parameters:
-        return make_functions(mod, params, inputs, audit, hybrid, method=method)
-    return make_functions(mod, params, inputs, audit, hybrid)
 
 
 def run_prepared(prep: Prepared, progress=None, timeout: float | None = None, integrator=None):
@@ -781,7 +839,7 @@ def run_prepared(prep: Prepared, progress=None, timeout: float | None = None, in
         hybrid = Hybrid(mod, prep.params, [s.scalar for s in prep.inputs], float(prep.t_eval[0]),
                         float(prep.t_eval[-1]))
         hybrid = hybrid if hybrid.active else None
-        fun, jac = _functions(mod, prep.params, prep.inputs, audit, hybrid, s.method)
+        fun, jac = make_functions(mod, prep.params, prep.inputs, audit, hybrid, method=s.method)
     except KeyboardInterrupt:  # while scheduling the controller samples: nothing integrated yet
         outcome = Outcome(prep.t_eval[:0], np.zeros((len(y0), 0)), "interrupted",
                           "interrupted by the user at the start, while scheduling the controller samples",

@@ -1,4 +1,8 @@
-"""The `bgc` command line: a thin typer layer over `bgc.api`."""
+"""The `bgc` command line: a thin typer layer over `bgc.api`.
+
+The command modules import the compiler (sympy) and the simulator (scipy) inside
+their functions: `bgc --version` and `bgc --help` load neither, `bgc check` no scipy.
+"""
 from __future__ import annotations
 
 import sys
@@ -61,17 +65,29 @@ app.command("sweep")(_sweep.sweep)
 app.command("sweep-map")(_sweep.sweep_map)
 
 
+def tune_gc() -> None:
+    """Collect reference cycles less often: the compiler builds millions of small sympy objects
+    that live for the whole run and make no garbage cycles, and the default thresholds
+    (700, 10, 10) rescan them again and again: about 30 % of compiling a 2 000-cell chain
+    (bench/compile_scaling.py). One short-lived process per command, so a larger young
+    generation costs little memory."""
+    import gc
+    gc.set_threshold(50_000, 50, 100)
+
+
 def main(argv=None) -> int:
     """Console entry point: maps exceptions to exit codes (1 model, 2 usage, 3 internal)."""
-    from .render import print_diagnostics
-    debug = "--debug" in (argv if argv is not None else sys.argv[1:])
+    tune_gc()
+    args = list(argv if argv is not None else sys.argv[1:])
+    debug = "--debug" in args
     try:
-        rc = app(args=argv, standalone_mode=False)
+        rc = app(args=args, standalone_mode=False)
         # click returns (does not raise) the code of typer.Exit without standalone mode
         return rc if isinstance(rc, int) else 0
     except SystemExit as exc:  # typer.Exit
         return int(exc.code or 0)
     except ModelError as exc:
+        from .render import print_diagnostics
         text = getattr(exc.doc, "text", None)
         if exc.doc is not None and getattr(exc.doc, "sources", None):
             print_diagnostics(exc.diagnostics, text, sys.stderr, doc=exc.doc)

@@ -8,9 +8,6 @@ from typing import List
 
 import typer
 
-from .. import api
-from ..source import read_text_file
-from .render import print_diagnostics
 
 
 class Preferred(str, Enum):
@@ -27,6 +24,7 @@ def _source_text(report) -> str | None:
     """The text diagnostics point into; read again when the YAML did not even parse."""
     if report.doc is not None:
         return report.doc.text
+    from ..source import read_text_file
     return read_text_file(report.file)[0]  # regular files only: never read /dev/zero for ever
 
 
@@ -46,6 +44,8 @@ def check(
                                      "causality it cannot eliminate), a warning otherwise"),
 ) -> None:
     """Check model files: structure, laws and causality (SCAP). Exit 1 on model errors, 2 when there is nothing to check."""
+    from .. import api  # here, not at import: `bgc --help` does not pay for sympy
+    from .render import print_diagnostics
     reports = api.check(paths, preferred.value, strict=strict)
     for r in reports:  # report in file order, whatever the pass that found a problem
         r.diagnostics = _in_file_order(r.diagnostics)

@@ -2,10 +2,27 @@
 
 The module evaluates the sorted causal assignments (aliases folded away), which
 keeps generated code linear in model size and every intermediate computed once.
+The Jacobians (∂rhs/∂x and ∂(audit powers)/∂x) are sparse: their CSC pattern is
+fixed here (JAC_INDPTR, JAC_INDICES) and jac_values evaluates the nonzero entries
+in forward mode over the same assignments (reduce.forward_jacobian), so shared
+subexpressions are computed once there too; jac() scatters them into a dense array
+for small systems and standalone users. scipy.sparse is left to the simulator.
+
+Repeated structure: a large model that is linear in its states (a chain of cells)
+gets rhs = A·x + g(t, u, p), one sparse product with the constant Jacobian
+(_affine_rhs, from LINEAR_MIN_STATES states): bench/chain_rhs.py measures it against
+hand-written `A @ x` at 100 cells. Nonlinear models keep scalar straight-line code
+rather than loops over identical cells: every assignment is a named bond or element
+variable that results, the audit and the controllers read, and proving cells
+identical after causality and substitution would be a pass of its own; scalar code
+costs about 100 ns per assignment (3× hand `A @ x` per call at 100 cells before the
+matrix form), and for stiff models the sparse Jacobian, not the right-hand side,
+dominates.
 """
 from __future__ import annotations
 
 import hashlib
+import json
 from dataclasses import dataclass
 
 import sympy as sp
@@ -31,6 +48,18 @@ class GeneratedModule:
     states: tuple[str, ...]
     inputs: tuple[str, ...]
     parameters: tuple[str, ...]
+
+
+LITERAL_MAX = 256   # entries of a dict written as a literal; larger ones as one JSON string
+
+
+def _constant(name: str, value: dict) -> str:
+    """A dict of strings as a literal, or, when large, as one JSON string: compiling a dict
+    display costs CPython about 100 bytes of memory per character (39 MB for the units of
+    a 1 000-cell chain), a string constant almost nothing."""
+    if len(value) <= LITERAL_MAX:
+        return f"{name} = {value!r}"
+    return f"{name} = json.loads({json.dumps(value, ensure_ascii=False)!r})"
 
 
 def _describe_state(se: StateEquations, i: int) -> str:
@@ -165,6 +194,178 @@ def _block_functions(b: ImplicitBlock) -> list[str]:
     return out
 
 
+LINEAR_MIN_STATES = 64   # from this many states a model linear in its states gets the matrix form
+
+
+def _linear_in(expr, xdep: set) -> bool:
+    """Whether expr is linear in the symbols of xdep (structurally: sums, and products with
+    exactly one factor that depends on them). Conservative: False when unsure."""
+    if not (expr.free_symbols & xdep):
+        return True
+    if expr.is_Symbol:
+        return True
+    if expr.is_Add:
+        return all(_linear_in(a, xdep) for a in expr.args)
+    if expr.is_Mul:
+        dep = [a for a in expr.args if a.free_symbols & xdep]
+        return len(dep) == 1 and _linear_in(dep[0], xdep)
+    return False
+
+
+def _affine_rhs(se, body, states, inputs, params, unpack) -> list[str] | None:
+    """dx/dt = A(p)·x + g(t, u, p) for a model linear in its states, or None.
+
+    Straight-line scalar code costs about 100 ns per assignment; for a large linear model
+    (a chain of cells) one sparse product with the constant Jacobian is several times
+    cheaper (bench/chain_rhs.py). A's values come from jac_values at x = 0 (they do not
+    depend on x, u or t), computed once per parameter vector; g is the rhs with the states
+    set to zero, which for such models keeps only the input terms.
+    """
+    if not se.has_jacobian or se.blocks or not se.jacobian:
+        return None
+    xdep = {sym(v) for v in states}
+    for a in body:
+        if a.expr.free_symbols & xdep:
+            if not _linear_in(a.expr, xdep):
+                return None
+            xdep.add(a.target)
+    if not all(_linear_in(r, xdep) for r in se.rates):
+        return None
+    # A must not depend on the inputs, t or discrete variables: then it is A(p)
+    entries = [e for _, _, e in se.jacobian]
+    roots = set().union(*[e.free_symbols for e in entries])
+    jbody = _needed(se.jac_items, roots)
+    reads = roots | set().union(*[_free(a) for a in jbody]) if jbody else roots
+    targets = {a.target for a in jbody}
+    if (reads - targets) - {sym(v) for v in params}:
+        return None
+    zero = {sym(v): sp.Integer(0) for v in states}
+    g_items = []
+    for a in body:
+        e = a.expr.xreplace(zero)
+        if e.is_Number:
+            zero[a.target] = e
+        else:
+            g_items.append(type(a)(a.target, e, a.origin))
+    g = [(i, r.xreplace(zero)) for i, r in enumerate(se.rates)]
+    g = [(i, r) for i, r in g if r != 0]
+    groots = set().union(*[r.free_symbols for _, r in g]) if g else set()
+    gbody = _needed(g_items, groots)
+    gused = groots | set().union(*[_free(a) for a in gbody]) if gbody else groots
+    n = len(states)
+    out = ["_A_VALUES = {}   # parameter vector -> values of the constant Jacobian", "", "",
+           "def _a_values(p):",
+           '    """Values of A = ∂(dx/dt)/∂x (constant: the model is linear in its states), per parameter vector."""',
+           "    key = tuple(p)",
+           "    v = _A_VALUES.get(key)",
+           "    if v is None:",
+           "        _A_VALUES.clear()",
+           f"        v = _A_VALUES[key] = jac_values(0.0, [0.0] * {n}, [0.0] * len(INPUTS + DISCRETE), key)",
+           "    return v", "", "",
+           "def rhs(t, x, u, p):",
+           '    """State derivatives dx/dt = A·x + g(t, u, p); x, u, p are sequences of floats in the orders above.',
+           "",
+           "    The model is linear in its states: A is the constant Jacobian (pattern JAC_INDPTR,",
+           '    JAC_INDICES), g what the rates are with all states zero."""',
+           "    x = numpy.asarray(x, dtype=float)",
+           f"    _dx = numpy.bincount(_JAC_ROWS, _a_values(p) * x[_JAC_COLS], {n})"]
+    out += unpack([v if sym(v) in gused else "_" for v in inputs], "u")
+    out += unpack([v if sym(v) in gused else "_" for v in params], "p")
+    out += _lines(gbody, scalar_code)
+    for i, r in g:
+        out.append(f"    _dx[{i}] += {scalar_code(r)}")
+    out += ["    return _dx", "", ""]
+    return out
+
+
+LAZY_MIN_STATES = 2000   # from this many states the grid functions are compiled on first use
+
+LAZY = '''
+
+def _compiled(name, source):
+    """Compile one of the functions kept as text below, replacing its stub in this module."""
+    exec(compile(source, f"{__name__}.{name}", "exec"), globals())
+    return globals()[name]
+'''
+
+
+def _lazy_functions(lines: list[str], names) -> list[str]:
+    """The functions `names` (evaluated over a time grid, after the integration) as source
+    text compiled on their first call, for large models: compiling Python costs CPython
+    about 60 bytes of memory per character of source, and these functions are half of a
+    large module; kept as text, importing the module for the integration does not pay
+    for them. The text is the same code a small model gets inline."""
+    out, k = [], 0
+    while k < len(lines):
+        line = lines[k]
+        name = next((f for f in names if line.startswith(f"def {f}(")), None)
+        if name is None:
+            out.append(line)
+            k += 1
+            continue
+        end = k + 1
+        while end < len(lines) and (not lines[end] or lines[end].startswith(" ")):
+            end += 1
+        body = lines[k:end]
+        while body and not body[-1]:
+            body.pop()
+        signature = line[len("def "):].rstrip(":")
+        args = signature[signature.index("(") + 1:signature.rindex(")")]
+        doc = body[1] if len(body) > 1 and body[1].lstrip().startswith('"""') else ""
+        out += [f"_{name.upper()}_SOURCE = {chr(10).join(body) + chr(10)!r}", "", "",
+                line, doc, f"    return _compiled({name!r}, _{name.upper()}_SOURCE)({args})", "", ""]
+        k = end
+    i = next(j for j, x in enumerate(out) if x.startswith("def _sign("))
+    return out[:i] + LAZY.split("\n")[1:] + ["", ""] + out[i:]
+
+
+def _values_list(exprs, indent="    ") -> list[str]:
+    """`_v = [...]` over many lines, in chunks (one huge literal line is hard to read and diff)."""
+    out = [f"{indent}_v = ["]
+    for k in range(0, len(exprs), 8):
+        out.append(f"{indent}    " + ", ".join(scalar_code(e) for e in exprs[k:k + 8]) + ",")
+    out.append(f"{indent}]")
+    return out
+
+
+def _sparse_jacobian(name, const, entries, shape, se, states, inputs, params, unpack, doc) -> list[str]:
+    """A Jacobian as its CSC pattern (constants), a function of its values and a dense wrapper.
+
+    The entries read the compact targets and their derivative assignments (se.jac_items),
+    so the function evaluates those first, each once."""
+    order = sorted(range(len(entries)), key=lambda k: (entries[k][1], entries[k][0]))
+    entries = [entries[k] for k in order if entries[k][2] != 0]
+    indptr = [0] * (shape[1] + 1)
+    for _, j, _ in entries:
+        indptr[j + 1] += 1
+    for j in range(shape[1]):
+        indptr[j + 1] += indptr[j]
+    exprs = [e for _, _, e in entries]
+    roots = set().union(*[e.free_symbols for e in exprs]) if exprs else set()
+    body = _needed(se.jac_items, roots)
+    used = roots | set().union(*[_free(a) for a in body]) if body else roots
+    out = [f"{const}_SHAPE = {tuple(shape)!r}",
+           f"{const}_INDPTR = {tuple(indptr)!r}",
+           f"{const}_INDICES = {tuple(i for i, _, _ in entries)!r}",
+           f"_{const}_ROWS = numpy.array({const}_INDICES, dtype=numpy.intp)",
+           f"_{const}_COLS = numpy.repeat(numpy.arange({shape[1]}), numpy.diff({const}_INDPTR))",
+           "", "",
+           f"def {name}_values(t, x, u, p):",
+           f'    """{doc}: the nonzero entries in the CSC order of {const}_INDPTR, {const}_INDICES."""']
+    out += unpack([v if sym(v) in used else "_" for v in states], "x")
+    out += unpack([v if sym(v) in used else "_" for v in inputs], "u")
+    out += unpack([v if sym(v) in used else "_" for v in params], "p")
+    out += _lines(body, scalar_code)
+    out += _values_list(exprs)
+    out += ["    return numpy.array(_v, dtype=float)", "", "",
+            f"def {name}(t, x, u, p):",
+            f'    """{doc}: dense array {shape[0]} × {shape[1]}."""',
+            f"    _J = numpy.zeros({const}_SHAPE)",
+            f"    _J[_{const}_ROWS, _{const}_COLS] = {name}_values(t, x, u, p)",
+            "    return _J", "", ""]
+    return out
+
+
 def generate_module(se: StateEquations, model_sha256: str = "", source_file: str = "") -> GeneratedModule:
     eqs = se.equations
     g = eqs.causal.graph
@@ -198,6 +399,7 @@ def generate_module(se: StateEquations, model_sha256: str = "", source_file: str
         "",
         "    dx/dt = rhs(t, x, u, p)      state derivatives",
         "    jac(t, x, u, p)              ∂rhs/∂x (dense, n × n)",
+        "    jac_values(t, x, u, p)       ∂rhs/∂x, nonzero entries in the CSC pattern JAC_INDPTR, JAC_INDICES",
         "    signals(t, X, U, p)          every effort and flow over a time grid (X: n × m)",
         "",
         "State vector x:",
@@ -215,7 +417,7 @@ def generate_module(se: StateEquations, model_sha256: str = "", source_file: str
     hdr = ["# " + _comment_text(line) if line else "#" for line in hdr]
     hdr.append('"""Standalone model module generated by bgc; see the comments above."""')
     out += hdr
-    out += ["import functools", "import math", "", "import numpy", "", f"MODEL = {g.name!r}", f"MODEL_SHA256 = {model_sha256!r}",
+    out += ["import functools", "import json", "import math", "", "import numpy", "", f"MODEL = {g.name!r}", f"MODEL_SHA256 = {model_sha256!r}",
             f"BGC_VERSION = {__version__!r}", f"CODEGEN_VERSION = {CODEGEN_VERSION}",
             f"STATES = {states!r}",
             f"STATE_DESCRIPTIONS = {tuple(_describe_state(se, i) for i in range(n))!r}",
@@ -227,9 +429,9 @@ def generate_module(se: StateEquations, model_sha256: str = "", source_file: str
             f"INPUT_DEFAULTS = {tuple(i.default for i in g.inputs)!r}",
             f"DISCRETE_UNITS = {tuple((next((d.unit for d in g.discrete if d.name == n), None) or '') for n in discrete)!r}",
             f"INPUT_UNITS = {tuple(i.unit or '' for i in g.inputs)!r}",
-            f"ELEMENT_KINDS = {dict((e.name, e.kind) for e in g.elements)!r}",
+            _constant("ELEMENT_KINDS", dict((e.name, e.kind) for e in g.elements)),
             f"BOND_NAMES = {tuple(b.name for b in g.bonds)!r}",
-            f"UNITS = {dict(sorted(infer_units(g).items()))!r}",
+            _constant("UNITS", dict(sorted(infer_units(g).items()))),
             f"SENSORS = {dict((e.name, REGISTRY[e.kind].measures) for e in g.elements if REGISTRY[e.kind].measures)!r}",
             "", "",
             f"HAS_JACOBIAN = {se.has_jacobian!r}",
@@ -248,28 +450,24 @@ def generate_module(se: StateEquations, model_sha256: str = "", source_file: str
             out += _block_functions(b)
     out += ["", ""]
     # rhs
-    out.append("def rhs(t, x, u, p):")
-    out.append('    """State derivatives dx/dt; x, u, p are sequences of floats in the orders above."""')
-    out += unpack(used_names(states), "x")
-    out += unpack(used_names(inputs), "u")
-    out += unpack(used_names(params), "p")
-    out += _lines(body, scalar_code)
-    out.append("    return numpy.array([" + ", ".join(scalar_code(r) for r in se.rates) + "])")
+    affine = _affine_rhs(se, body, states, inputs, params, unpack) if n >= LINEAR_MIN_STATES else None
+    out.append(f"LINEAR = {affine is not None!r}")
     out += ["", ""]
-    # jacobian
-    jac_syms = set().union(*[e.free_symbols for _, _, e in se.jacobian]) if se.jacobian else set()
-    out.append("def jac(t, x, u, p):")
-    out.append('    """Jacobian ∂(dx/dt)/∂x, derived symbolically'
-               + ('."""' if se.has_jacobian else ' (not available: implicit blocks; solvers estimate it)."""'))
-    jused = lambda names: [x if sym(x) in jac_syms else "_" for x in names]  # noqa: E731
-    out += unpack(jused(states), "x")
-    out += unpack(jused(inputs), "u")
-    out += unpack(jused(params), "p")
-    out.append(f"    _J = numpy.zeros(({n}, {n}))")
-    for i, j, e in se.jacobian:
-        out.append(f"    _J[{i}, {j}] = {scalar_code(e)}")
-    out.append("    return _J")
-    out += ["", ""]
+    if affine is not None:
+        out += affine
+    else:
+        out.append("def rhs(t, x, u, p):")
+        out.append('    """State derivatives dx/dt; x, u, p are sequences of floats in the orders above."""')
+        out += unpack(used_names(states), "x")
+        out += unpack(used_names(inputs), "u")
+        out += unpack(used_names(params), "p")
+        out += _lines(body, scalar_code)
+        out.append("    return numpy.array([" + ", ".join(scalar_code(r) for r in se.rates) + "])")
+        out += ["", ""]
+    # jacobian: sparse, pattern fixed here (CSC order), values by jac_values; jac is dense
+    out += _sparse_jacobian("jac", "JAC", se.jacobian, (n, n), se, states, inputs, params, unpack,
+                            "∂(dx/dt)/∂x, derived symbolically" if se.has_jacobian else
+                            "∂(dx/dt)/∂x (not available: implicit blocks; solvers estimate it)")
     # signals, vectorised
     all_vars = [str(a.target) for a in eqs.assignments]
     out.append(f"SIGNALS = {tuple(all_vars)!r}")
@@ -287,15 +485,14 @@ def generate_module(se: StateEquations, model_sha256: str = "", source_file: str
     out.append("    _full = numpy.ones_like(t)")
     sig_lines = _lines(se.compact, vector_code, vector=True)
     out += sig_lines
-    out.append("    _out = {}")
-    for a in eqs.assignments:
-        name = str(a.target)
-        if a.target in se.outputs:
-            expr = vector_code(se.outputs[a.target])
-        else:
-            expr = py_name(name)
-        out.append(f"    _out[{name!r}] = _full * ({expr})")
-    out.append("    return _out")
+    # one tuple in SIGNALS order rather than a statement per signal: a third of the text
+    values = [vector_code(se.outputs[a.target]) if a.target in se.outputs else py_name(str(a.target))
+              for a in eqs.assignments]
+    out.append("    _values = (")
+    for k in range(0, len(values), 8):
+        out.append("        " + ", ".join(values[k:k + 8]) + ",")
+    out.append("    )")
+    out.append("    return {_name: _full * _value for _name, _value in zip(SIGNALS, _values)}")
     out += ["", ""]
     # energy audit
     out.append(f"ENERGIES = {tuple(n for n, _ in eqs.energies)!r}")
@@ -342,38 +539,9 @@ def generate_module(se: StateEquations, model_sha256: str = "", source_file: str
     out.append("    }")
     out += ["", ""]
     # ∂(audit powers)/∂x, so that implicit solvers see the audit integrals' true coupling
-    has_audit_jac = not se.blocks
-    if has_audit_jac:
-        from ..passes.reduce import fast_diff
-        # substitute only what the power terms use (a chain of clamps read by a controller
-        # would grow exponentially if substituted)
-        roots = set().union(*[e.xreplace(alias).free_symbols for _, e in list(eqs.supplied) + list(eqs.dissipated)])
-        full: dict = {}
-        for a in _needed(se.compact, roots):
-            full[a.target] = a.expr.xreplace(full) if full else a.expr
-        rows = []
-        index = {sym(x): j for j, x in enumerate(states)}
-        for terms in (eqs.supplied, eqs.dissipated):
-            # per element: each power term is local, so this stays linear in model size
-            acc: dict = {}
-            for _, e in terms:
-                pf = e.xreplace(alias).xreplace(full)
-                for x in pf.free_symbols & index.keys():
-                    acc[index[x]] = acc.get(index[x], 0) + fast_diff(pf, x)
-            rows.append(sorted(acc.items()))
-        ajs = set().union(*[e.free_symbols for r in rows for _, e in r]) if any(rows) else set()
-        out.append("def audit_jac(t, x, u, p):")
-        out.append('    """∂(supplied, dissipated power)/∂x: array (2, n)."""')
-        out += unpack([v if sym(v) in ajs else "_" for v in states], "x")
-        out += unpack([v if sym(v) in ajs else "_" for v in inputs], "u")
-        out += unpack([v if sym(v) in ajs else "_" for v in params], "p")
-        out.append(f"    _A = numpy.zeros((2, {n}))")
-        for i, r in enumerate(rows):
-            for j, e in r:
-                if e != 0:
-                    out.append(f"    _A[{i}, {j}] = {scalar_code(e)}")
-        out.append("    return _A")
-        out += ["", ""]
+    if se.has_jacobian and not se.blocks:
+        out += _sparse_jacobian("audit_jac", "AUDIT_JAC", se.audit_jacobian, (2, n), se, states, inputs, params,
+                                unpack, "∂(supplied, dissipated power)/∂x")
     out.append("def audit_powers(t, x, u, p):")
     out.append('    """(total power supplied by sources, total power dissipated by R elements)."""')
     out += unpack([x if sym(x) in aused else "_" for x in states], "x")
@@ -384,6 +552,8 @@ def generate_module(se: StateEquations, model_sha256: str = "", source_file: str
     out.append("")
     out += _hybrid(se, states, inputs, params, unpack)
     out.append("")
+    if n >= LAZY_MIN_STATES:
+        out = _lazy_functions(out, ("signals", "energies", "powers"))
     source = "\n".join(out)
     digest = hashlib.sha256(source.encode()).hexdigest()
     return GeneratedModule(g.name, source, digest, states, inputs, params)

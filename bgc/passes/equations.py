@@ -10,6 +10,8 @@ symbolically here, a nonlinear one is reported.
 """
 from __future__ import annotations
 
+from functools import lru_cache
+
 import sympy as sp
 
 from ..elements import REGISTRY
@@ -345,7 +347,9 @@ def derive_equations(causal: CausalGraph) -> tuple[EquationSet | None, list[Diag
                                  f"({len(comp)} variables): solved symbolically", loop_span,
                                  subject=(members or involved)[0]))
             for v, s in zip(comp, solved):
-                order.append(Assignment(v, sp.simplify(s) if sp.count_ops(s) < 200 else s, "loop:" + names))
+                # factor, not simplify: the same tidy quotient of polynomials for these rational
+                # solutions at a quarter of the cost (simplify was most of `bgc check models/`)
+                order.append(Assignment(v, _tidy(s), "loop:" + names))
         else:
             diags.append(warning("BGC403", f"nonlinear algebraic loop through {names} ({len(comp)} variables)",
                                  loop_span, subject=(members or involved)[0],
@@ -364,6 +368,19 @@ def derive_equations(causal: CausalGraph) -> tuple[EquationSet | None, list[Diag
                         tuple(initial.get(s, 0.0) for s, _, _ in states), tuple(tables),
                         tuple(v for _, v in discrete), tuple(g.controllers), tuple(events))
     return eqset, diags
+
+
+@lru_cache(maxsize=4096)
+def _tidy(expr: sp.Expr, limit: int = 200) -> sp.Expr:
+    """A linear loop's solution factored, when small (bounded by count_ops) and when that
+    makes it shorter. Memoised: variants of one model (and shared submodels) repeat loops."""
+    if sp.count_ops(expr) >= limit:
+        return expr
+    try:
+        tidy = sp.factor(expr)
+    except (sp.polys.polyerrors.PolynomialError, NotImplementedError):
+        return expr
+    return tidy if sp.count_ops(tidy) <= sp.count_ops(expr) else expr
 
 
 def state_description(eqs: EquationSet, i: int) -> str:
