@@ -22,11 +22,11 @@ def _element_vars(mod, which: str) -> list[str]:
             and (_owner(n) in elements or _owner(_owner(n)) in elements)]
 
 
-def _is_block_output(mod, n: str) -> bool:
+def _is_block_output(n: str, bonds: set, elements) -> bool:
     """A signal block's output: not a variable of an element or a bond (names may be
     hierarchical, front.slip, so dots alone do not tell)."""
     o = _owner(n)
-    return not o or (o not in mod.BOND_NAMES and o not in mod.ELEMENT_KINDS and _owner(o) not in mod.ELEMENT_KINDS)
+    return not o or (o not in bonds and o not in elements and _owner(o) not in elements)
 
 
 def available(mod) -> dict[str, list[str]]:
@@ -42,7 +42,8 @@ def available(mod) -> dict[str, list[str]]:
         "sensors": [f"{s}.{v}" for s, v in mod.SENSORS.items()],
         "discrete": list(getattr(mod, "DISCRETE", ())),
     }
-    groups["signals"] = [n for n in mod.SIGNALS if _is_block_output(mod, n)]
+    # sets, not the module's tuples: one lookup per signal keeps this linear in model size
+    groups["signals"] = [n for n in mod.SIGNALS if _is_block_output(n, bonds, mod.ELEMENT_KINDS)]
     if groups["energies"] or groups["powers"]:
         groups["energies"] += ["audit.stored", "audit.supplied", "audit.dissipated", "audit.residual"]
         if getattr(mod, "EVENTS", ()):

@@ -504,7 +504,13 @@ def generate_module(se: StateEquations, model_sha256: str = "", source_file: str
     out.append("    t = numpy.asarray(t, dtype=float)")
     out.append("    _X = numpy.asarray(_X, dtype=float).reshape(%d, -1)" % n if n else
                "    _X = numpy.zeros((0, numpy.size(t)))")
+    # a storage law may read an input (a clutch compliance following its pedal)
+    e_used = set().union(*[e.free_symbols for _, e in se.energies]) if se.energies else set()
+    e_inputs = [v if sym(v) in e_used else "_" for v in inputs]
+    if any(v != "_" for v in e_inputs):
+        out.append("    _U = numpy.asarray(_U, dtype=float).reshape(%d, -1)" % len(inputs))
     out += unpack(states, "_X") if states else []
+    out += unpack(e_inputs, "_U") if any(v != "_" for v in e_inputs) else []
     out += unpack(params, "p") if params else []
     out.append("    _full = numpy.ones_like(t)")
     out.append("    return {")
