@@ -334,6 +334,13 @@ def audit_jacobian_rows(se: StateEquations, states) -> list[list[tuple[int, sp.E
     return rows
 
 
+def _jac_body(se: StateEquations, exprs) -> list:
+    """The assignments Jacobian entries read: compact targets and their derivative
+    temporaries (se.jac_items, forward mode), in order; none when the entries are closed."""
+    roots = set().union(*[sp.sympify(e).free_symbols for e in exprs]) if exprs else set()
+    return _needed(se.jac_items, roots) if se.jac_items else []
+
+
 def generate_c(se: StateEquations, model_sha256: str = "", source_file: str = "") -> GeneratedC:
     eqs = se.equations
     g = eqs.causal.graph
@@ -390,7 +397,7 @@ def generate_c(se: StateEquations, model_sha256: str = "", source_file: str = ""
     funcs += function("jac", "Jacobian d(dx/dt)/dx: the nonzero values in CSC order (out: JAC_NNZ); "
                              "pattern in JAC_COLPTR and JAC_ROWIND"
                       + ("." if se.has_jacobian else " (not available: implicit blocks; estimate it numerically)."),
-                      [e for _, _, e in jac], out="_jv", items=[])
+                      [e for _, _, e in jac], out="_jv", items=_jac_body(se, [e for _, _, e in jac]))
     signal_names = [str(a.target) for a in eqs.assignments]
     signal_exprs = [alias.get(a.target, a.target) for a in eqs.assignments]
     funcs += function("signals", "Every bond and element variable, in SIGNAL_NAMES order (out: N_SIGNALS).",
@@ -406,12 +413,16 @@ def generate_c(se: StateEquations, model_sha256: str = "", source_file: str = ""
                       [pw_sup, pw_dis], use_alias=True)
     has_audit_jac = not se.blocks
     if has_audit_jac:
-        rows = audit_jacobian_rows(se, states)
         dense = [sp.Integer(0)] * (2 * n)
-        for i, r in enumerate(rows):
-            for j, e in r:
+        if se.has_jacobian:  # forward mode over the sorted assignments, as for the state Jacobian
+            for i, j, e in se.audit_jacobian:
                 dense[i * n + j] = e
-        funcs += function("audit_jac", "d(supplied, dissipated power)/dx, row-major (out: 2 n).", dense, items=[])
+        else:
+            for i, r in enumerate(audit_jacobian_rows(se, states)):
+                for j, e in r:
+                    dense[i * n + j] = e
+        funcs += function("audit_jac", "d(supplied, dissipated power)/dx, row-major (out: 2 n).", dense,
+                          items=_jac_body(se, dense))
     ctrl_targets = []
     for k, c in enumerate(eqs.controllers):
         ctrl_targets.append([index_xu[t] for t, _ in c.updates])
