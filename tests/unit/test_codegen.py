@@ -227,6 +227,39 @@ def _solve_blocks(se, mod, vals) -> dict:
     return vals
 
 
+def _tree_size(expr) -> int:
+    """Nodes of expr as a tree, counted over its shared graph (each distinct node once)."""
+    size: dict = {}
+    stack = [(expr, False)]
+    while stack:
+        e, done = stack.pop()
+        if e in size:
+            continue
+        if done:
+            size[e] = 1 + sum(size[a] for a in e.args)
+        else:
+            stack.append((e, True))
+            stack.extend((a, False) for a in e.args if a not in size)
+    return size[expr]
+
+
+def _sequential(se, vals, tables) -> dict:
+    """Every compact assignment the rates read, evaluated in order in 30-digit arithmetic."""
+    from bgc.passes.reduce import needed_items
+    vals = dict(vals)
+    roots = set().union(*[r.free_symbols for r in se.rates]) if se.rates else set()
+    for a in needed_items(se.compact, roots):
+        vals[a.target] = sp.Float(_symbolic(a.expr, vals, tables), 30)
+    return vals
+
+
+def _terms(f):
+    """The terms whose size sets the rounding scale of f: those of its expansion, or of
+    f as written where expanding would explode (products of long sums, the engine's
+    cylinders)."""
+    return sp.Add.make_args(sp.expand(f) if sp.count_ops(f) < 2000 else f)
+
+
 @pytest.mark.parametrize("path", MODEL_FILES, ids=IDS)
 def test_rhs_equals_reduced_symbolic_f(path, modules):
     """rhs(t, x, u, p) equals the reduced state equations se.f at random points.
@@ -252,6 +285,10 @@ def test_rhs_equals_reduced_symbolic_f(path, modules):
     extra = set().union(*[f.free_symbols for f in se.f]) - known - loop_vars if se.f else set()
     assert not extra, f"se.f depends on {sorted(map(str, extra))}"
     tol = 1e-8 if blocks else 1e-9
+    # se.f is the fully substituted form: as a tree (sympy's xreplace, expand and evalf walk trees,
+    # not the shared graph) an engine cylinder's is too large to evaluate; then the reference
+    # is the sorted assignments evaluated one by one in 30 digits
+    substituted = blocks or sum(_tree_size(f) for f in se.f) < 6000
     rng = np.random.default_rng(20240601)
     for _ in range(5):
         t, x, u, p = _point(se, mod, rng)
@@ -261,10 +298,14 @@ def test_rhs_equals_reduced_symbolic_f(path, modules):
             vals = _solve_blocks(se, mod, vals)
         tables = [tb for tb in eqs.tables if tb[0] == "1d"]
         assert len(tables) == len(eqs.tables), "2-D tables: add them to _symbolic"
-        expected = np.array([_symbolic(f, vals, eqs.tables) for f in se.f])
         assert isinstance(got, np.ndarray) and got.shape == (len(mod.STATES),)
-        scale = np.array([max(1.0, *(abs(_symbolic(a, vals, eqs.tables)) for a in sp.Add.make_args(sp.expand(f))))
-                          for f in se.f])
+        if substituted:
+            expected = np.array([_symbolic(f, vals, eqs.tables) for f in se.f])
+            scale = np.array([max(1.0, *(abs(_symbolic(a, vals, eqs.tables)) for a in _terms(f))) for f in se.f])
+        else:  # the sorted assignments in 30 digits, then the rates: the printer is what is checked
+            vals = _sequential(se, vals, eqs.tables)
+            expected = np.array([_symbolic(r, vals, eqs.tables) for r in se.rates])
+            scale = np.full(len(expected), max([1.0] + [abs(float(v)) for v in vals.values()]))
         assert np.all(np.abs(got - expected) <= tol * scale), (path.name, got, expected)
 
 
