@@ -143,9 +143,10 @@ def load_model(path: str | Path, text: str | None = None) -> tuple[BondGraph | N
 
 
 def check_model(path: str | Path, preferred: str = "integral", text: str | None = None,
-                strict: bool = False, simulation: bool = True) -> CheckReport:
+                strict: bool = False, simulation: bool = True, tidy: bool = True) -> CheckReport:
     """Check one model. With `simulation`, a model in derivative causality is also tested
-    for what `bgc simulate` would refuse (BGC501): a warning, an error when `strict`."""
+    for what `bgc simulate` would refuse (BGC501): a warning, an error when `strict`.
+    `tidy`: factor the solutions of linear algebraic loops (for equations people read)."""
     report = CheckReport(str(path))
     graph, doc, diags = load_model(path, text)
     report.doc, report.diagnostics = doc, diags
@@ -164,7 +165,7 @@ def check_model(path: str | Path, preferred: str = "integral", text: str | None 
     report.diagnostics += [_in_instance(x, doc) for x in d]
     if has_errors(d) or not causal.complete:
         return report
-    eqs, d = derive_equations(causal)
+    eqs, d = derive_equations(causal, tidy=tidy)
     report.equations = eqs
     report.diagnostics += [_in_instance(x, doc) for x in d]
     if simulation and eqs is not None and preferred == "integral" and eqs.derivative:
@@ -264,7 +265,7 @@ def check(paths, preferred: str = "integral", strict: bool = False) -> list[Chec
         where = ", ".join(_shorter(str(p), 200) for p in paths)
         raise UsageError(f"nothing to check: no model files (*.yaml or *.yml with a 'bgc:' line and no "
                          f"'scenario:' line) in {where}")
-    return [check_model(p, preferred, strict=strict) for p in files]
+    return [check_model(p, preferred, strict=strict, tidy=False) for p in files]
 
 
 def compile_model(path: str | Path, text: str | None = None) -> StateEquations:

@@ -220,7 +220,7 @@ def pseudo_bonds(g) -> set[int]:
     return out
 
 
-def derive_equations(causal: CausalGraph) -> tuple[EquationSet | None, list[Diagnostic]]:
+def derive_equations(causal: CausalGraph, tidy: bool = True) -> tuple[EquationSet | None, list[Diagnostic]]:
     g = causal.graph
     diags: list[Diagnostic] = []
     pseudo = pseudo_bonds(g)
@@ -349,7 +349,8 @@ def derive_equations(causal: CausalGraph) -> tuple[EquationSet | None, list[Diag
             for v, s in zip(comp, solved):
                 # factor, not simplify: the same tidy quotient of polynomials for these rational
                 # solutions at a quarter of the cost (simplify was most of `bgc check models/`)
-                order.append(Assignment(v, _tidy(s), "loop:" + names))
+                # (`tidy` off: `bgc check` shows no equations and need not pay for it)
+                order.append(Assignment(v, _tidy(s) if tidy else s, "loop:" + names))
         else:
             diags.append(warning("BGC403", f"nonlinear algebraic loop through {names} ({len(comp)} variables)",
                                  loop_span, subject=(members or involved)[0],
