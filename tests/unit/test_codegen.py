@@ -645,6 +645,7 @@ print(json.dumps(out))
 """
 
 
+@pytest.mark.slow  # ~30 s: compiles the library in subprocesses under several hash seeds; CI runs it (--slow)
 def test_generation_does_not_depend_on_hash_seed():
     paths = [str(f) for f in MODEL_FILES if not isinstance(_compiled(f), ModelError)]
     procs = []
