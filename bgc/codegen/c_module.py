@@ -27,6 +27,7 @@ from ..passes.equations import state_description
 from ..passes.reduce import item_free as _free, needed_items as _needed
 from ..passes.units import infer_units
 from .c_printer import c_code, c_name
+from .header import input_parameter_lines
 
 C_CODEGEN_VERSION = 1
 
@@ -542,14 +543,7 @@ def generate_c(se: StateEquations, model_sha256: str = "", source_file: str = ""
            "State vector x:"]
     for i, s in enumerate(states):
         hdr.append(f"    x[{i}]  {s:<20} [{units.get(s, '') or '-'}] {describe[i]}")
-    hdr.append("Input vector u (inputs, then discrete variables):" if inputs else "Input vector u: (none)")
-    for i, inp in enumerate(g.inputs):
-        hdr.append(f"    u[{i}]  {inp.name:<20} [{inp.unit or '-'}] {inp.description or ''}".rstrip())
-    for j, d in enumerate(discrete):
-        hdr.append(f"    u[{len(model_inputs) + j}]  {d:<20} discrete, initial {eqs.discrete_initial[j]!r}")
-    hdr.append("Parameter vector p:" if params else "Parameter vector p: (none)")
-    for i, p in enumerate(g.parameters):
-        hdr.append(f"    p[{i}]  {p.name:<20} = {p.value!r} [{p.unit or '-'}] {p.description or ''}".rstrip())
+    hdr += input_parameter_lines(g, eqs, model_inputs, discrete)
     comment = ["/*"] + [(" * " + _comment(h)).rstrip() for h in hdr] + [" */"]
     guard = f"BGC_{P.upper()}_H"
     sig = "(double t, const double *x, const double *u, const double *p, double *ws, double *out)"
