@@ -202,6 +202,21 @@ class VectorPrinter(_Fast, _Distributions, _Tables, NumPyPrinter):
     def _print_Symbol(self, expr):
         return py_name(expr.name)
 
+    # sympy prints `a | b` as numpy.logical_or.reduce((a, b)), which fails when one operand
+    # is a scalar (a parameter test) and the other an array over the time grid: nest the
+    # binary ufunc, which broadcasts
+    def _print_Or(self, expr):
+        return self._nested_logical("numpy.logical_or", expr.args)
+
+    def _print_And(self, expr):
+        return self._nested_logical("numpy.logical_and", expr.args)
+
+    def _nested_logical(self, ufunc, args):
+        text = self._print(args[-1])
+        for a in reversed(args[:-1]):
+            text = f"{ufunc}({self._print(a)}, {text})"
+        return text
+
 
 # order="none": keep sympy's internal term order instead of sorting every sum (slow on big models)
 _scalar = ScalarPrinter({"fully_qualified_modules": True, "standard": "python3", "order": "none"})

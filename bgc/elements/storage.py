@@ -61,17 +61,70 @@ _PRINTABLE = (sp.sin, sp.cos, sp.tan, sp.asin, sp.acos, sp.atan, sp.atan2, sp.si
 def stored_energy(integrand: sp.Expr, limits: tuple) -> sp.Expr | None:
     """∫ integrand over limits in closed form, or None when there is none that generated
     code can evaluate: sympy has no rule (unevaluated integral), the antiderivative is a
-    special function outside the printable set, or it is not real (a law with a pole
-    in the range: 1/(1 − q²) gives a constant iπ/2). The caller warns, naming the element."""
-    try:
-        result = sp.integrate(integrand, limits)
-    except INTEGRATION_FAILURES:
+    special function outside the printable set, it is not real (a law with a pole
+    in the range: 1/(1 − q²) gives a constant iπ/2), or it fails the numerical check
+    against quadrature. The caller warns, naming the element."""
+    s, lo, hi = limits
+    for attempt in (_definite, _by_antiderivative):
+        try:
+            result = attempt(integrand, s, lo, hi)
+        except INTEGRATION_FAILURES:
+            continue
+        if result is None or result.has(sp.Integral, sp.I, sp.zoo, sp.oo, sp.nan):
+            continue
+        if any(not isinstance(f, _PRINTABLE) for f in result.atoms(sp.Function)):
+            continue
+        if _agrees_with_quadrature(integrand, result, s, lo, hi):
+            return result
+    return None
+
+
+def _definite(integrand, s, lo, hi):
+    return sp.integrate(integrand, (s, lo, hi))
+
+
+def _by_antiderivative(integrand, s, lo, hi):
+    # sympy's definite integral of nested Min/Max laws with symbolic bounds can be wrong
+    # (∫₀^q k·(s − max(−b, min(b, s))) ds is 0 for q < 0); F(hi) − F(lo) of the
+    # indefinite integral is not
+    antiderivative = sp.integrate(integrand, s)
+    if antiderivative.has(sp.Integral):
         return None
-    if result.has(sp.Integral, sp.I, sp.zoo, sp.oo, sp.nan):
-        return None
-    if any(not isinstance(f, _PRINTABLE) for f in result.atoms(sp.Function)):
-        return None
-    return result
+    return antiderivative.xreplace({s: hi}) - antiderivative.xreplace({s: lo})
+
+
+def _agrees_with_quadrature(integrand, result, s, lo, hi, samples: int = 12) -> bool:
+    """The closed form against scipy's quadrature at seeded random values of the free symbols.
+    Samples where either side is not a finite real (a law outside its domain) are skipped;
+    with none left the closed form is kept, as it was before this check."""
+    import math
+    import random
+    from scipy.integrate import quad
+    free = sorted(integrand.free_symbols | result.free_symbols - {s}, key=str)
+    free = [x for x in free if x != s]
+    rng = random.Random(0)
+    limit_symbols = sp.sympify(hi).free_symbols
+    f = sp.lambdify([s, *free], integrand, modules=["math"])
+    lo_f, hi_f, res_f = (sp.lambdify(free, e, modules=["math"]) for e in (lo, hi, result))
+    checked = 0
+    for _ in range(4 * samples):
+        if checked == samples:
+            break
+        # the state (the upper limit) over both signs and past typical kinks; parameters
+        # mostly positive, as laws are written for, sometimes not
+        values = [rng.uniform(-3.0, 3.0) if x in limit_symbols
+                  else rng.uniform(0.2, 1.5) if rng.random() < 0.75 else rng.uniform(-1.5, 1.5) for x in free]
+        try:
+            a, b, closed = float(lo_f(*values)), float(hi_f(*values)), float(res_f(*values))
+            numeric, _ = quad(lambda t: float(f(t, *values)), a, b, limit=200, epsabs=1e-13, epsrel=1e-11)
+        except (ValueError, TypeError, ZeroDivisionError, OverflowError):
+            continue
+        if not (math.isfinite(closed) and math.isfinite(numeric)):
+            continue
+        checked += 1
+        if abs(closed - numeric) > 1e-7 * max(1.0, abs(numeric)):
+            return False
+    return True
 
 
 def _energy(law_fn, var):

@@ -705,3 +705,14 @@ def test_cache_dir_environment(monkeypatch, tmp_path):
     monkeypatch.delenv("BGC_CACHE_DIR")
     monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "xdg"))
     assert cache.cache_dir() == tmp_path / "xdg" / "bgc"
+
+
+def test_vector_code_of_or_and_broadcasts_a_scalar_against_an_array():
+    # a law `c*f if (b <= 0 or abs(x) > b) else 0`: b is a parameter (a float), x a signal over
+    # the time grid; numpy.logical_or.reduce((scalar, array)) raised "inhomogeneous shape"
+    from bgc.codegen.printer import vector_code
+    b, x, c, f = sp.symbols("b x c f", real=True)
+    law = sp.Piecewise((c * f, (b <= 0) | ((sp.Abs(x) > b) & (x < 2))), (0, True))
+    text = vector_code(law)
+    got = eval(text, {"numpy": np, "b": 0.5, "c": 2.0, "x": np.array([0.1, 1.0, 3.0]), "f": np.ones(3)})
+    assert list(got) == [0.0, 2.0, 0.0]

@@ -70,3 +70,29 @@ def test_a_bug_while_integrating_is_not_swallowed(tmp_path, monkeypatch):
     monkeypatch.setattr(sp, "integrate", broken)
     with pytest.raises(Bug):
         _check(tmp_path, "k*q + q**3")
+
+
+@pytest.mark.parametrize("law", ["k*(q - max(-b, min(b, q)))", "k*(q - b) if q > b else (k*(q + b) if q < -b else 0)"])
+def test_dead_zone_spring_energy_is_right_on_both_sides(tmp_path, law):
+    # sympy's definite ∫₀^q of the min/max form is 0 for q < 0; the quadrature check rejects
+    # it and the indefinite antiderivative F(q) − F(0) is used instead
+    p = tmp_path / "m.yaml"
+    p.write_text(MODEL.replace("{{k: 2.0}}", "{{k: 2.0, b: 0.5}}").format(law=law), encoding="utf-8")
+    r = check_model(p)
+    assert r.valid and not _audit_warnings(r)
+    (_, energy), = r.equations.energies
+    q = next(s for s in energy.free_symbols if s.name.endswith("q"))
+    b, k = (next(s for s in energy.free_symbols if s.name == n) for n in ("b", "k"))
+    for qv, expected in [(-1.0, 0.25), (-0.2, 0.0), (0.3, 0.0), (2.0, 2.25)]:
+        value = float(energy.subs({q: qv, b: 0.5, k: 2.0}))
+        assert value == pytest.approx(expected, abs=1e-12)   # ½ k (|q| − b)² outside the play
+
+
+def test_sympy_antiderivative_that_disagrees_with_quadrature_is_refused(monkeypatch):
+    from bgc.elements import storage
+    s, q = sp.symbols("s q", real=True)
+    monkeypatch.setattr(storage, "_by_antiderivative", lambda *a: q ** 2)   # wrong on purpose
+    monkeypatch.setattr(storage, "_definite", lambda *a: q ** 2)
+    assert storage.stored_energy(s, (s, 0, q)) is None
+    monkeypatch.undo()
+    assert storage.stored_energy(s, (s, 0, q)) == q ** 2 / 2

@@ -453,19 +453,19 @@ def signals(t, _X, _U, p):
     tau_g = -K_1*l_1__f
     tau_m = -K_2*l_2__f
     e_v = v_ref - car__f
-    stopped = numpy.select([numpy.logical_and.reduce((numpy.less(v_ref, 0.01),numpy.less(car__f, v_hold))),True], [1,0], default=numpy.nan)
+    stopped = numpy.select([numpy.logical_and(numpy.less(v_ref, 0.01), numpy.less(car__f, v_hold)),True], [1,0], default=numpy.nan)
     i_v_new = numpy.select([numpy.greater(stopped, 0.5),True], [0,functools.reduce(numpy.minimum, [i_v_max, functools.reduce(numpy.maximum, [-i_v_max, i_v + T_c*e_v])])], default=numpy.nan)
     F_road = c_a*car__f*abs(car__f) + f_r*g*m_v*numpy.tanh(car__f/v_eps)
     F_dem = F_road + m_v*(e_v*k_pv + i_v_new*k_iv + (v_ref - v_prev)/T_c)
     T_dem = numpy.select([numpy.greater(stopped, 0.5),True], [0,F_dem*r_w], default=numpy.nan)
     pack__soc = pack__SOC_0 + pack__cell__q/pack__Q_max
     P_req = k_soc*(SOC_t - pack__soc) + T_dem*car__f/r_w
-    on_new = numpy.select([numpy.logical_or.reduce((numpy.greater(stopped, 0.5),numpy.less_equal(T_dem, 0))),True], [0,numpy.select([numpy.greater(SOC_low, pack__soc),True], [1,numpy.select([numpy.greater(eng_on, 0.5),True], [numpy.select([numpy.logical_and.reduce((numpy.greater(P_off, P_req),numpy.less(T_min_on, t - t_on))),True], [0,1], default=numpy.nan),numpy.select([numpy.less(P_on, P_req),True], [1,0], default=numpy.nan)], default=numpy.nan)], default=numpy.nan)], default=numpy.nan)
+    on_new = numpy.select([numpy.logical_or(numpy.greater(stopped, 0.5), numpy.less_equal(T_dem, 0)),True], [0,numpy.select([numpy.greater(SOC_low, pack__soc),True], [1,numpy.select([numpy.greater(eng_on, 0.5),True], [numpy.select([numpy.logical_and(numpy.greater(P_off, P_req), numpy.less(T_min_on, t - t_on)),True], [0,1], default=numpy.nan),numpy.select([numpy.less(P_on, P_req),True], [1,0], default=numpy.nan)], default=numpy.nan)], default=numpy.nan)], default=numpy.nan)
     P_e_new = on_new*(functools.reduce(numpy.minimum, [P_e_max, functools.reduce(numpy.maximum, [P_e_min, P_req])]))
     w_ref_new = numpy.select([numpy.greater(on_new, 0.5),True], [functools.reduce(numpy.minimum, [w_e_max, functools.reduce(numpy.maximum, [w_idle, P_e_new/tau_line])]),0], default=numpy.nan)
-    tau_e_new = numpy.select([numpy.logical_and.reduce((numpy.greater(on_new, 0.5),numpy.greater(engine__f, 0.8*w_idle))),True], [functools.reduce(numpy.minimum, [T_e_max, P_e_new/(functools.reduce(numpy.maximum, [w_idle, w_ref_new]))]),0], default=numpy.nan)
-    t_on_new = numpy.select([numpy.logical_and.reduce((numpy.greater(on_new, 0.5),numpy.less(eng_on, 0.5))),True], [t,t_on], default=numpy.nan)
-    i_e_new = numpy.select([numpy.logical_and.reduce((numpy.greater(eng_on, 0.5),numpy.greater(on_new, 0.5))),True], [functools.reduce(numpy.minimum, [i_e_max, functools.reduce(numpy.maximum, [-i_e_max, i_e + T_c*(w_ref_new - engine__f)])]),0], default=numpy.nan)
+    tau_e_new = numpy.select([numpy.logical_and(numpy.greater(on_new, 0.5), numpy.greater(engine__f, 0.8*w_idle)),True], [functools.reduce(numpy.minimum, [T_e_max, P_e_new/(functools.reduce(numpy.maximum, [w_idle, w_ref_new]))]),0], default=numpy.nan)
+    t_on_new = numpy.select([numpy.logical_and(numpy.greater(on_new, 0.5), numpy.less(eng_on, 0.5)),True], [t,t_on], default=numpy.nan)
+    i_e_new = numpy.select([numpy.logical_and(numpy.greater(eng_on, 0.5), numpy.greater(on_new, 0.5)),True], [functools.reduce(numpy.minimum, [i_e_max, functools.reduce(numpy.maximum, [-i_e_max, i_e + T_c*(w_ref_new - engine__f)])]),0], default=numpy.nan)
     tau_g_new = functools.reduce(numpy.minimum, [T_g_max, functools.reduce(numpy.maximum, [-T_g_max, i_e_new*ki_e + kp_e*(w_ref_new - engine__f) - eng_lag__y*psd__N_s/(psd__N_r + psd__N_s)])])
     W_regen = (functools.reduce(numpy.minimum, [1, functools.reduce(numpy.maximum, [0, car__f/v_fade])]))*(functools.reduce(numpy.minimum, [1, functools.reduce(numpy.maximum, [0, (SOC_hi - pack__soc)/(SOC_hi - SOC_knee)])]))
     T_ring_e = eng_lag__y*psd__N_r/(psd__N_r + psd__N_s)
