@@ -15,6 +15,7 @@ from .ir import BondGraph, CausalGraph, EquationSet, StateEquations
 from .passes.build import build_graph
 from .passes.causality import assign_causality
 from .passes.elaborate import elaborate
+from .passes.multibond import expand_multibonds
 from .passes.equations import derive_equations
 from .passes.reduce import reduce_equations
 from .schema import validate_model
@@ -132,6 +133,10 @@ def load_model(path: str | Path, text: str | None = None) -> tuple[BondGraph | N
     doc, d = elaborate(doc)
     diags += d
     if has_errors(d) and not doc.hierarchy:
+        return None, doc, diags
+    doc, d = expand_multibonds(doc)
+    diags += d
+    if has_errors(d):  # vector parts that cannot be expanded: the scalar passes would only add noise
         return None, doc, diags
     spec, d = validate_model(doc)
     diags += d

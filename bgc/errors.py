@@ -133,6 +133,8 @@ CODES: dict[str, str] = {
     "BGC209": "bond connects an element to itself",
     "BGC210": "malformed bond",
     "BGC211": "element law missing or given twice",
+    "BGC212": "multibond dimension mismatch",
+    "BGC213": "malformed vector (multibond) element or bond",
     "BGC301": "expression syntax error",
     "BGC302": "forbidden construct in an expression",
     "BGC303": "unknown symbol in an expression",

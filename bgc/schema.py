@@ -15,6 +15,7 @@ from pydantic import BaseModel, ConfigDict, Field, PrivateAttr, ValidationError,
 from .elements import REGISTRY
 from .elements.signals import SIGNAL_KINDS
 from .errors import Diagnostic, error
+from .passes.multibond import MAX_DIM, VECTOR_KINDS
 from .naming import latex_problem
 from .source import SourceDoc, one_line
 
@@ -67,6 +68,7 @@ class BondSpec(Strict):
                          "energy audit leaves out the part of the model it belongs to")
     prefer_stroke: Literal["from", "to"] | None = Field(
         None, description="preferred causality, used when the procedure has a free choice")
+    dim: int | None = Field(None, ge=1, description="dimension of a multibond (checked against its ends)")
     description: str | None = None
 
     @model_validator(mode="after")
@@ -99,10 +101,20 @@ def _element_model(kind) -> type[BaseModel]:
     }
     if kind.field:
         fields["ports"] = (list[str], Field(description="the field's port names, in order"))
+    vector = kind.name in VECTOR_KINDS
+    if vector:  # multibonds (passes/multibond.py expands them before this schema is applied)
+        fields["dim"] = (int | None, Field(None, ge=1, le=MAX_DIM, description="dimension of a vector "
+                         "(multibond) element: components x, y, z (c1 … cn above 3)"))
+        fields["components"] = (list[str] | None, Field(None, description="component names of a vector "
+                                "element, e.g. [u, v, w] (sets its dimension)"))
     for law in kind.laws:
         if kind.field:
             t = list[list[Expression]] if law.key == "mass_matrix" else dict[str, Expression]
             fields[law.key] = (t | None, Field(None, description=law.meaning))
+        elif vector:
+            t = Union[Expression, list[Expression], list[list[Expression]]]
+            fields[law.key] = (t | None, Field(None, description=law.meaning + " (a vector element: one value "
+                               "for every component, a list of n for the diagonal, or an n×n matrix)"))
         else:
             fields[law.key] = (Expression | None, Field(None, description=law.meaning))
     keys = kind.law_keys()

@@ -528,10 +528,11 @@ def build_graph(spec: ModelFile, doc: SourceDoc) -> tuple[BondGraph | None, list
 def _interface(spec, kinds: dict, doc: SourceDoc, diags: list) -> dict:
     """The declared ports of a submodel: port -> (element, element port or "" for a junction)."""
     out: dict = {}
+    scoped = getattr(doc, "scoped", frozenset())
     for p, v in (getattr(spec, "ports", None) or {}).items():
         target = (v if isinstance(v, str) else v.to).strip()
         path = ("ports", p) if isinstance(v, str) else ("ports", p, "to")
-        if not valid_name(p):
+        if not valid_name(p) and p not in scoped:  # 'hub.x': a component of a vector port
             diags.append(error("BGC101", f"port name '{p}' is not a valid identifier", doc.span(("ports", p), key=True),
                                subject=p))
             continue

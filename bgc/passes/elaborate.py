@@ -213,10 +213,15 @@ class _Elaborator:
         flat, diags = self.run(def_doc, stack) if isinstance(def_doc.data, dict) and any(
             def_doc.data.get(k) for k in _DROP) else (def_doc, [])
         if not has_errors(diags):
-            spec, d = validate_model(flat)
+            # checked with its vector parts expanded; merged unexpanded, so that the user's
+            # vector bonds to its ports are expanded together with it
+            from .multibond import expand_multibonds
+            scalar, d = expand_multibonds(flat)
+            diags += d
+            spec, d = validate_model(scalar) if not has_errors(d) else (None, [])
             diags += d
             if spec is not None and not has_errors(d):
-                _, d = build_graph(spec, flat)
+                _, d = build_graph(spec, scalar)
                 diags += d
         ok = not has_errors(diags)
         self.checked[key] = (flat, ok)
@@ -364,6 +369,7 @@ class _Elaborator:
                     hierarchy.broken.add(inst)
                     continue
                 ports = ports_of.get(inst, {})
+                port, dot, comp = port.partition(".")  # 'hub.x': one component of a vector port
                 if port not in ports:
                     close = difflib.get_close_matches(port, list(ports), n=1)
                     have = ", ".join(ports) or "none"
@@ -377,7 +383,7 @@ class _Elaborator:
                     hierarchy.quiet |= {t.rpartition(".")[0] if t.rpartition(".")[0] not in ("", inst) else t
                                         for t in ports.values()} | set(ports.values())
                     continue
-                new.append((ports[port], loc))
+                new.append((ports[port] + dot + comp, loc))
                 owner = by_path[inst]
                 bname = entry.get("name") if isinstance(entry, dict) and isinstance(entry.get("name"), str) \
                     else f"b{i + 1}"
