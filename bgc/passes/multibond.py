@@ -52,6 +52,10 @@ class Vector:
     matrix: bool = False      # expanded as a field (one-port) or a junction structure (two-port)
 
     @property
+    def what(self) -> str:
+        return f"{self.dim}-vector " + (f"{self.kind}-junction" if self.kind in JUNCTIONS else self.kind)
+
+    @property
     def dim(self) -> int:
         return len(self.comps)
 
@@ -85,6 +89,7 @@ class _Expander:
         self.flagged = set(doc.flagged)
         self.scoped = set(doc.scoped)
         self.vectors: dict[str, Vector] = {}
+        self.failed: set[str] = set()  # vector elements with a reported problem: their bonds stay quiet
         self.new_bonds: list = []      # appended after the file's own bonds (explicit names)
 
     # ------------------------------------------------------------ helpers
@@ -304,6 +309,8 @@ class _Expander:
             if ends is None:
                 continue
             tail, head, ts, hs = ends
+            if any(t == f or t.startswith(f + ".") for t in (tail, head) for f in self.failed):
+                continue  # its element's problem is reported
             bname = entry.get("name") if isinstance(entry, dict) and isinstance(entry.get("name"), str) \
                 else f"b{i + 1}"
             rs = [self.resolve(tail), self.resolve(head)]
@@ -317,8 +324,8 @@ class _Expander:
                     vec = self.vectors[max((v for v in self.vectors if text.startswith(v + ".")), key=len)]
                     have = (f"its ports are {vec.name}.in and {vec.name}.out, each with components "
                             if vec.kind in TWO_PORTS else "its components are ")
-                    self.diags.append(error("BGC204", f"bond {bname}: '{text}' names no part of the {vec.dim}-vector "
-                                            f"{vec.kind} '{vec.name}' ({have}{', '.join(vec.comps)})", loc,
+                    self.diags.append(error("BGC204", f"bond {bname}: '{text}' names no part of the {vec.what} "
+                                            f"'{vec.name}' ({have}{', '.join(vec.comps)})", loc,
                                             subject=bname))
                     bad = True
             if bad:
@@ -339,7 +346,7 @@ class _Expander:
                     "BGC212", f"bond {bname}: dimension mismatch: {' but '.join(what[:2])}"
                     + (f", and {what[2]}" if len(what) > 2 else ""),
                     self.doc.span(("bonds", i)), subject=bname,
-                    notes=tuple(f"'{v.name}' ({v.dim}-vector {v.kind}) is declared at "
+                    notes=tuple(f"'{v.name}' ({v.what}) is declared at "
                                 f"{self.doc.span(('elements', v.name), key=True)}" for v in vecs),
                     suggestion=(f"connect one component (e.g. '{whole[0]}.{vecs[0].comps[0]}') or make both "
                                 "ends the same dimension") if vecs else None))
@@ -402,6 +409,8 @@ class _Expander:
             if isinstance(raw, dict) and ("dim" in raw or "components" in raw) and not (
                     raw.get("dim") == 1 and "components" not in raw):
                 self.element(name, raw)
+                if name not in self.vectors:
+                    self.failed.add(name)
             elif isinstance(raw, dict) and "dim" in raw:
                 self.elements[name] = {k: v for k, v in raw.items() if k != "dim"}
             else:
