@@ -63,7 +63,11 @@ class CheckReport:
             entry["states"] = [x for x in self.states if x.startswith(inst.path + ".")]
             ports = []
             for port, target in inst.ports.items():
-                for bond in inst.port_bonds.get(port) or [None]:  # a junction port may take several
+                bonds = inst.port_bonds.get(port) or [None]  # a junction port may take several
+                # a multibond at a vector port is its component bonds (b3.x, b3.y, …)
+                bonds = [n for b in bonds for n in ([b] if b is None or b in by_name else
+                                                    [k for k in by_name if k.startswith(b + ".")] or [b])]
+                for bond in bonds:
                     row = {"port": port, "target": target, "bond": bond}
                     pair = by_name.get(bond)
                     if pair and pair[1].effort_end in (0, 1):

@@ -327,3 +327,15 @@ def test_models_without_vectors_are_returned_unchanged():
     doc, _ = load_source(root / "models" / "quarter_car.yaml")
     same, diags = expand_multibonds(doc)
     assert same is doc and diags == []
+
+
+def test_the_worked_example_of_the_language_page_checks(tmp_path):
+    """The Multibonds example of docs/language.md is a valid model with the states it promises."""
+    from pathlib import Path
+    text = (Path(__file__).resolve().parents[2] / "docs" / "language.md").read_text(encoding="utf-8")
+    section = text[text.index("## Multibonds"):]
+    block = section[section.index("```yaml\n") + 8:]
+    block = block[:block.index("```")]
+    report = _check(tmp_path, block, "mass3d")
+    assert report.valid, [str(d) for d in report.errors]
+    assert report.states == ("P.x.p", "P.y.p", "P.z.p", "K.x.q", "K.y.q", "K.z.q")
