@@ -408,8 +408,9 @@ class _Elaborator:
                 target = v.get("to") if isinstance(v, dict) else v
                 if isinstance(target, str):
                     inst, port = _split_end(target.strip())
+                    port, dot, comp = port.partition(".")  # 'body.hub.x': a component of a vector port
                     if inst in ports_of and port in ports_of[inst]:
-                        target = ports_of[inst][port]
+                        target = ports_of[inst][port] + dot + comp
                     elif inst in instances and inst not in broken:
                         diags.append(error("BGC204", f"port '{p}': instance '{inst}' has no port '{port}'",
                                            doc.span(("ports", p)), subject=p))

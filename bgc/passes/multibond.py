@@ -91,14 +91,19 @@ class _Expander:
         self.vectors: dict[str, Vector] = {}
         self.failed: set[str] = set()  # vector elements with a reported problem: their bonds stay quiet
         self.new_bonds: list = []      # appended after the file's own bonds (explicit names)
+        self._by_entry: dict | None = None  # spans grouped by (section, name)
 
     # ------------------------------------------------------------ helpers
     def err(self, code, message, path, key=False, **kw):
         self.diags.append(error(code, message, self.doc.span(path, key=key), **kw))
 
-    def copy_spans(self, old: tuple, new: tuple, sub: tuple = ()):
-        """Spans (and extents) of `old` + sub-paths → `new`; `sub` maps a law list item."""
-        for p, s in list(self.doc.spans.items()):
+    def copy_spans(self, old: tuple, new: tuple):
+        """Spans (and extents) of `old` (a path of two parts) and its sub-paths → `new`."""
+        if self._by_entry is None:  # index once: copying stays linear in the model's size
+            self._by_entry = {}
+            for p, s in self.doc.spans.items():
+                self._by_entry.setdefault(p[:2], []).append((p, s))
+        for p, s in self._by_entry.get(old, ()):
             if p[:len(old)] == old:
                 q = new + p[len(old):]
                 self.spans.setdefault(q, s)

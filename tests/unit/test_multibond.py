@@ -268,6 +268,51 @@ def test_vector_ports_of_submodels(tmp_path):
                                   "s2.K.z.q"}
 
 
+def test_a_parent_port_may_forward_a_vector_port_or_one_component(tmp_path):
+    """A word-level model's own ports may stand for an instance's vector port (`s1.end`)
+    or one component of it (`s1.end.z`); the grandparent connects them."""
+    (tmp_path / "spring3.yaml").write_text(textwrap.dedent("""\
+    bgc: 1
+    model: spring3
+    ports:
+      end: j
+    elements:
+      j: {type: "0", dim: 3}
+      K: {type: C, dim: 3, stiffness: [1, 2, 3]}
+    bonds:
+      - j -> K
+    """), encoding="utf-8")
+    (tmp_path / "pair.yaml").write_text(textwrap.dedent("""\
+    bgc: 1
+    model: pair
+    ports:
+      whole: s1.end
+      vertical: s2.end.z
+      side: s2.end.x
+      fore: s2.end.y
+    instances:
+      s1: {model: spring3.yaml}
+      s2: {model: spring3.yaml}
+    """), encoding="utf-8")
+    report = _check(tmp_path, """\
+    bgc: 1
+    model: top
+    instances:
+      pr: {model: pair.yaml}
+    elements:
+      v: {type: "1", dim: 3}
+      P: {type: I, dim: 3, mass: 1}
+    bonds:
+      - v -> P
+      - v -> pr.whole
+      - v.z -> pr.vertical
+      - v.x -> pr.side
+      - v.y -> pr.fore
+    """)
+    assert report.valid, [str(d) for d in report.errors]
+    assert "pr.s2.K.z.q" in report.states and "pr.s1.K.x.q" in report.states
+
+
 def test_library_submodels_check_on_their_own():
     from pathlib import Path
     root = Path(__file__).resolve().parents[2]

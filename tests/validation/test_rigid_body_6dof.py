@@ -167,3 +167,34 @@ def test_body_on_four_corners_settles_to_the_static_corner_loads(run_scenario):
     assert total == pytest.approx(M * G, rel=1e-9)
     assert abs(r.signal("body.theta").values[-1]) < 1e-9
     assert abs(r.signal("body.phi").values[-1]) < 1e-9
+
+
+def test_gimbal_guard_fires_where_cos_theta_reaches_its_floor(tmp_path):
+    """Spin about y from level: the pitch angle grows at 1 rad/s, and the event
+    body.gimbal_guard fires at θ = acos(eps_gimbal) = 1.5608 rad, t = 1.5608 s; the run
+    goes on (guarded rates) instead of failing on 1/cos θ.
+
+    Tolerance 1e-3 s: the 1 mrad/s transverse rates change θ̇ = cos φ·ω_y − sin φ·ω_z by
+    at most ~1e-3 relative over the 1.6 s, and the event is located to the solver's
+    tolerance (rtol 1e-10).
+    """
+    from pathlib import Path
+
+    from bgc.results import read_results
+    from bgc.simulate import simulate
+    model = Path(__file__).resolve().parents[2] / "models" / "vehicle" / "free_rigid_body.yaml"
+    scenario = tmp_path / "gimbal.yaml"
+    scenario.write_text(f"""\
+bgc: 1
+scenario: gimbal
+model: {model}
+initial: {{body.H.x.p: "body.Jx*0.001", body.H.y.p: "body.Jy*1.0", body.H.z.p: "body.Jz*0.001"}}
+time: {{end: 3.0, dt: 0.01}}
+solver: {{method: DOP853, rtol: 1.0e-10, atol: 1.0e-10}}
+record: [states]
+""", encoding="utf-8")
+    _, path = simulate(scenario, output=tmp_path / "gimbal.h5")
+    r = read_results(path)
+    assert list(r.events["name"]) == ["body.gimbal_guard"]
+    assert r.events["time"][0] == pytest.approx(np.arccos(0.01), abs=1e-3)
+    assert r.time[-1] == pytest.approx(3.0)
