@@ -140,7 +140,8 @@ def load_model(path: str | Path, text: str | None = None) -> tuple[BondGraph | N
         return None, doc, diags
     doc, d = expand_multibonds(doc)
     diags += d
-    if has_errors(d):  # vector parts that cannot be expanded: the scalar passes would only add noise
+    if has_errors(d):  # vector parts that could not be expanded: the rest still gets its schema check,
+        diags += validate_model(doc)[1]  # but the graph would only add noise about their bonds
         return None, doc, diags
     spec, d = validate_model(doc)
     diags += d

@@ -218,9 +218,10 @@ class _Elaborator:
             from .multibond import expand_multibonds
             scalar, d = expand_multibonds(flat)
             diags += d
-            spec, d = validate_model(scalar) if not has_errors(d) else (None, [])
+            expanded = not has_errors(d)
+            spec, d = validate_model(scalar)
             diags += d
-            if spec is not None and not has_errors(d):
+            if spec is not None and expanded and not has_errors(d):
                 _, d = build_graph(spec, scalar)
                 diags += d
         ok = not has_errors(diags)

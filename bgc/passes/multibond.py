@@ -173,10 +173,22 @@ class _Expander:
         laws = {k: raw[k] for k in LAW_KEYS if k in raw}
         n = len(comps)
         vec = Vector(name, kind, comps)
+        # keys the scalar checks will refuse go to the first component only: one message, not n
+        plain = {k: v for k, v in base.items() if k in ("type", "description")}
         if kind in JUNCTIONS:
-            for c in comps:
-                self.add_element(name, f"{name}.{c}", dict(base))
+            for k, c in enumerate(comps):
+                self.add_element(name, f"{name}.{c}", dict(base if k == 0 else plain))
             self.vectors[name] = vec
+            return
+        from ..elements import REGISTRY
+        if not laws and REGISTRY[kind].law_required:
+            import difflib
+            keys = REGISTRY[kind].law_keys()
+            typo = [k for k in base if k not in ("type", "description")]
+            close = difflib.get_close_matches(typo[0], keys, n=1) if typo else []
+            self.err("BGC211", f"{kind} '{name}' has no law: give one of {', '.join(keys)}"
+                     + (f" ('{typo[0]}' is not one)" if typo else ""), path, key=True, subject=name,
+                     suggestion=f"did you mean '{close[0]}'?" if close else None)
             return
         shaped = {}
         for key, v in laws.items():
@@ -194,7 +206,7 @@ class _Expander:
             return
         for k, c in enumerate(comps):
             new = f"{name}.{c}"
-            entry = dict(base)
+            entry = dict(base if k == 0 else plain)
             self.add_element(name, new, entry)
             for key, (form, value) in shaped.items():
                 entry[key] = value if form == "scalar" else value[k]
