@@ -33,13 +33,17 @@ def rotation(phi, theta, psi):
     return rz @ ry @ rx
 
 
-def hand_rhs(x: dict) -> dict:
-    """Newton–Euler and Cardan kinematics of the torque-free body, by name."""
+def hand_rhs(x: dict, g: float = 0.0, cda: float = 0.0, rho: float = 1.2) -> dict:
+    """Newton–Euler and Cardan kinematics of the body, by name: gravity −m g along Z and
+    drag −½ ρ CdA v|v| on each of X and Y act in inertial axes and reach the body as Rᵀ F."""
     p = np.array([x[f"body.P.{c}.p"] for c in "xyz"])
     h = np.array([x[f"body.H.{c}.p"] for c in "xyz"])
     w = h / J
     phi, theta, psi = x["body.phi.x"], x["body.theta.x"], x["body.psi.x"]
-    dp, dh = -cross(w, p), -cross(w, h)
+    R = rotation(phi, theta, psi)
+    v_in = R @ (p / M)
+    f_in = np.array([0.0, 0.0, -M * g]) - 0.5 * rho * cda * v_in * np.abs(v_in) * np.array([1, 1, 0])
+    dp, dh = -cross(w, p) + R.T @ f_in, -cross(w, h)
     dphi = w[0] + (np.sin(phi) * w[1] + np.cos(phi) * w[2]) * np.tan(theta)
     dtheta = np.cos(phi) * w[1] - np.sin(phi) * w[2]
     dpsi = (np.sin(phi) * w[1] + np.cos(phi) * w[2]) / np.cos(theta)
@@ -51,8 +55,10 @@ def hand_rhs(x: dict) -> dict:
     return out
 
 
-def test_generated_rhs_is_newton_euler(generated):
-    """rhs of the generated free body = the hand Newton–Euler equations at random states.
+@pytest.mark.parametrize("loads", [False, True], ids=["torque-free", "gravity-and-drag"])
+def test_generated_rhs_is_newton_euler(generated, loads):
+    """rhs of the generated body = the hand Newton–Euler equations at random states, torque-free
+    and with the library's gravity and drag switched back on (parameters g and CdA).
 
     Tolerance 1e-12 relative to the largest rate: both sides are the same products
     and sums of a dozen floating-point numbers, so they differ by rounding only. A
@@ -62,6 +68,9 @@ def test_generated_rhs_is_newton_euler(generated):
     mod = generated("vehicle/free_rigid_body.yaml")
     params = dict(zip(mod.PARAMETERS, mod.PARAMETER_DEFAULTS))
     assert (params["body.m"], params["body.Jx"], params["body.Jy"], params["body.Jz"]) == (M, JX, JY, JZ)
+    g, cda = (9.81, 0.65) if loads else (0.0, 0.0)  # the library's gravity and drag, switched back on
+    params |= {"body.g": g, "body.CdA": cda}
+    pvec = [params[k] for k in mod.PARAMETERS]
     rng = np.random.default_rng(7)
     for _ in range(10):
         x = dict(zip(mod.STATES, rng.normal(size=len(mod.STATES))))
@@ -69,8 +78,8 @@ def test_generated_rhs_is_newton_euler(generated):
         for c, Jc in zip("xyz", J):
             x[f"body.H.{c}.p"] *= Jc
             x[f"body.P.{c}.p"] *= M * 10
-        got = dict(zip(mod.STATES, mod.rhs(0.0, [x[s] for s in mod.STATES], list(mod.DISCRETE_INITIAL), mod.PARAMETER_DEFAULTS)))
-        want = hand_rhs(x)
+        got = dict(zip(mod.STATES, mod.rhs(0.0, [x[s] for s in mod.STATES], list(mod.DISCRETE_INITIAL), pvec)))
+        want = hand_rhs(x, g, cda, params["body.rho"])
         assert set(got) == set(want)
         scale = max(abs(v) for v in want.values())
         for k in want:
