@@ -86,6 +86,51 @@ def test_generated_rhs_is_newton_euler(generated, loads):
             assert got[k] == pytest.approx(want[k], rel=1e-12, abs=1e-12 * scale), k
 
 
+CORNERS = {"fl": (A_, C_, -H_), "fr": (A_, -C_, -H_), "rl": (-B_, C_, -H_), "rr": (-B_, -C_, -H_)}
+
+
+def test_corner_velocities_and_forces_are_eq_6_11(generated):
+    """The body on four corners with fixed wheel centres, by hand: each corner moves at
+    v_i = v + ω × r_i (Eq. 6.11), its spring extends at dq_i/dt = v_i, it pushes on the body
+    with −(K q_i + D v_i) (diagonal K, D), and that force acts at r_i:
+
+        dp/dt = −ω × p + Rᵀ F_gravity − Σ F_i,   dh/dt = −ω × h − Σ r_i × F_i.
+
+    Random states (springs stretched in all three axes, the body moving and turning)
+    exercise every entry of the corner matrices, the h terms included. Tolerance as for the
+    free body (1e-12 of the largest rate: rounding only)."""
+    mod = generated("vehicle/body_on_corners.yaml")
+    params = dict(zip(mod.PARAMETERS, mod.PARAMETER_DEFAULTS))
+    k_pen, d_pen, d_z = params["susp_fl.k_pen"], params["susp_fl.d_pen"], params["susp_fl.d_z"]
+    k_z = {"fl": params["k_front"], "fr": params["k_front"], "rl": params["k_rear"], "rr": params["k_rear"]}
+    rng = np.random.default_rng(11)
+    for _ in range(5):
+        x = dict(zip(mod.STATES, rng.normal(size=len(mod.STATES)) * 0.01))
+        x |= {f"body.P.{c}.p": M * rng.normal() for c in "xyz"} | {f"body.H.{c}.p": Jc * rng.normal()
+                                                                    for c, Jc in zip("xyz", J)}
+        x["body.theta.x"] = rng.uniform(-0.5, 0.5)
+        want = hand_rhs(x, G, params["body.CdA"], params["body.rho"])
+        p = np.array([x[f"body.P.{c}.p"] for c in "xyz"])
+        w = np.array([x[f"body.H.{c}.p"] for c in "xyz"]) / J
+        dp = np.array([want[f"body.P.{c}.p"] for c in "xyz"])
+        dh = np.array([want[f"body.H.{c}.p"] for c in "xyz"])
+        for corner, r in CORNERS.items():
+            r = np.array(r)
+            v_i = p / M + cross(w, r)
+            q = np.array([x[f"susp_{corner}.K.{c}.q"] for c in "xyz"])
+            F = np.array([k_pen, k_pen, k_z[corner]]) * q + np.array([d_pen, d_pen, d_z]) * v_i
+            dp, dh = dp - F, dh - cross(r, F)
+            want |= {f"susp_{corner}.K.{c}.q": v_i[k] for k, c in enumerate("xyz")}
+        want |= {f"body.P.{c}.p": dp[k] for k, c in enumerate("xyz")}
+        want |= {f"body.H.{c}.p": dh[k] for k, c in enumerate("xyz")}
+        got = dict(zip(mod.STATES, mod.rhs(0.0, [x[s] for s in mod.STATES], list(mod.DISCRETE_INITIAL),
+                                           mod.PARAMETER_DEFAULTS)))
+        assert set(got) == set(want)
+        scale = max(abs(v) for v in want.values())
+        for k in want:
+            assert got[k] == pytest.approx(want[k], rel=1e-12, abs=1e-12 * scale), k
+
+
 def _run(run_scenario, axis):
     r = run_scenario(f"vehicle/free_rigid_body_spin_{axis}.yaml")
     p = np.array([r.signal(f"body.P.{c}.p").values for c in "xyz"])
