@@ -348,17 +348,18 @@ class _Expander:
             if bad:
                 continue
             dims = [r[0] for r in rs]
+            shown = [self.written(t, loc) for t, loc in zip((tail, head), locs)]
             declared = entry.get("dim") if isinstance(entry, dict) else None
             if declared is not None and (isinstance(declared, bool) or not isinstance(declared, int)):
                 self.err("BGC213", f"bond {bname}: 'dim' must be a whole number, got {declared!r}",
                          ("bonds", i, "dim"), subject=bname)
                 continue
             if dims[0] != dims[1] or (declared is not None and declared != dims[0]):
-                what = [f"'{t}' has dimension {d}" for t, d in zip((tail, head), dims)]
+                what = [f"'{t}' has dimension {d}" for t, d in zip(shown, dims)]
                 if declared is not None:
                     what.append(f"the bond says dim {declared}")
                 vecs = [r[1] for r in rs if r[1] is not None and r[3] is None]
-                whole = [t for r, t in zip(rs, (tail, head)) if r[1] is not None and r[3] is None]
+                whole = [t for r, t in zip(rs, shown) if r[1] is not None and r[3] is None]
                 self.diags.append(error(
                     "BGC212", f"bond {bname}: dimension mismatch: {' but '.join(what[:2])}"
                     + (f", and {what[2]}" if len(what) > 2 else ""),
@@ -391,6 +392,18 @@ class _Expander:
                 else:
                     self.new_bonds.append((new, ("bonds", i), locs))
         return out
+
+    def written(self, text: str, loc) -> str:
+        """A bond end as the user wrote it: an instance port ('susp.body') rather than the
+        junction it was redirected to ('susp.vb')."""
+        if not isinstance(loc, Span) or loc.length <= 1 or not self.doc.scoped:
+            return text
+        source = self.doc.text_of(loc.file)
+        lines = source.splitlines() if source else []
+        if not 0 < loc.line <= len(lines):
+            return text
+        raw = lines[loc.line - 1][loc.column - 1:loc.column - 1 + loc.length].strip().strip("'\"")
+        return raw if raw and "->" not in raw and ":" not in raw and " " not in raw else text
 
     def end_spans(self, i: int, locs):
         bspan = self.doc.span(("bonds", i))

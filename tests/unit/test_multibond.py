@@ -346,6 +346,27 @@ def test_dimension_mismatch_names_both_dimensions_and_the_place(tmp_path):
     assert "components are x, y, z" in errs[2].message
 
 
+def test_mismatch_at_an_instance_port_names_the_port_as_written(tmp_path):
+    from pathlib import Path
+    lib = Path(__file__).resolve().parents[2] / "models" / "lib" / "suspension_corner.yaml"
+    report = _check(tmp_path, f"""\
+    bgc: 1
+    model: top
+    instances:
+      susp: {{model: {lib}}}
+    elements:
+      s: {{type: Sf, flow: 0}}
+      g: {{type: Sf, dim: 3, flow: 0}}
+    bonds:
+      - s -> susp.body
+      - susp.wheel -> g
+    """)
+    (err,) = report.errors
+    assert err.code == "BGC212" and (err.span.line, err.span.column) == (9, 5)
+    assert "'s' has dimension 1 but 'susp.body' has dimension 3" in err.message
+    assert err.suggestion.startswith("connect one component (e.g. 'susp.body.x')")
+
+
 def test_law_of_the_wrong_shape(tmp_path):
     report = _check(tmp_path, """\
     bgc: 1
