@@ -226,6 +226,36 @@ def test_modulated_matrix_entries_may_read_model_variables(tmp_path):
     assert [got["P.x.p"], got["P.y.p"]] == pytest.approx(list(dp), abs=1e-12)
 
 
+def test_cross_product_matrix_of_a_momentum_couples_translation_and_rotation(tmp_path):
+    """The translational Euler junction structure as one MGY between the velocity v and the
+    angular velocity ω with the modulus matrix −[p×] (p the linear momentum):
+    dp/dt = −ω × p, and the moment on ω is p × v = 0 (p = m v)."""
+    se = _compile(tmp_path, "ejs", """\
+    bgc: 1
+    model: ejs
+    elements:
+      v: {type: "1", dim: 3}
+      P: {type: I, dim: 3, mass: 3}
+      w: {type: "1", dim: 3}
+      H: {type: I, dim: 3, inertia: [1, 2, 4]}
+      E:
+        type: MGY
+        dim: 3
+        modulus: [[0, "P.z.p", "-P.y.p"], ["-P.z.p", 0, "P.x.p"], ["P.y.p", "-P.x.p", 0]]
+    bonds:
+      - v -> P
+      - w -> H
+      - v -> E.in
+      - E.out -> w
+    """)
+    rng = np.random.default_rng(3)
+    p, h = rng.normal(size=3), rng.normal(size=3)
+    got = _rates(se, {f"P.{c}.p": p[i] for i, c in enumerate("xyz")} | {f"H.{c}.p": h[i] for i, c in enumerate("xyz")})
+    dp = -np.cross(h / np.array([1, 2, 4.]), p)
+    assert [got[f"P.{c}.p"] for c in "xyz"] == pytest.approx(list(dp), abs=1e-12)
+    assert [got[f"H.{c}.p"] for c in "xyz"] == pytest.approx([0, 0, 0], abs=1e-12)
+
+
 # ---------------------------------------------------------------- hierarchy
 
 def test_vector_ports_of_submodels(tmp_path):
