@@ -10,7 +10,7 @@ import difflib
 import json
 from typing import Annotated, Any, Literal, Union
 
-from pydantic import BaseModel, ConfigDict, Field, PrivateAttr, ValidationError, create_model, field_validator, model_validator
+from pydantic import BaseModel, ConfigDict, Field, PrivateAttr, ValidationError, WithJsonSchema, create_model, field_validator, model_validator
 
 from .elements import REGISTRY
 from .elements.signals import SIGNAL_KINDS
@@ -25,6 +25,14 @@ MODEL_SCHEMA_FILE = "bgc-model.schema.json"
 
 Number = Union[int, float]
 Expression = Annotated[Union[int, float, str], Field(description="a number or a safe expression")]
+
+
+# a vector element's law: one entry per component or an n×n matrix (a compact schema:
+# pydantic would spell the expression type out at every level of every law key)
+_SCALAR_JSON = {"type": ["number", "string"]}
+VectorLaw = Annotated[Union[list[Expression], list[list[Expression]]], WithJsonSchema({
+    "type": "array", "description": "a list of n (one value per component) or an n×n matrix",
+    "items": {"anyOf": [_SCALAR_JSON, {"type": "array", "items": _SCALAR_JSON}]}})]
 
 
 class Strict(BaseModel):
@@ -112,7 +120,7 @@ def _element_model(kind) -> type[BaseModel]:
             t = list[list[Expression]] if law.key == "mass_matrix" else dict[str, Expression]
             fields[law.key] = (t | None, Field(None, description=law.meaning))
         elif vector:
-            t = Union[Expression, list[Expression], list[list[Expression]]]
+            t = Union[Expression, VectorLaw]
             fields[law.key] = (t | None, Field(None, description=law.meaning + " (a vector element: one value "
                                "for every component, a list of n for the diagonal, or an n×n matrix)"))
         else:

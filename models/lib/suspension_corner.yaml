@@ -32,9 +32,9 @@ parameters:
           source: "illustrative passenger-car corner (ride frequency about 1.3 Hz with 375 kg)"}
   d_z:   {value: 3000.0, unit: N*s/m, description: "suspension damping (z)", latex: "d_{s}",
           source: "illustrative (damping ratio about 0.4)"}
-  k_pen: {value: 1.0e6, unit: N/m, description: "penalty stiffness of the constraint in x and y",
+  k_pen: {value: 1.0e+6, unit: N/m, description: "penalty stiffness of the constraint in x and y",
           source: "§1.4: much stiffer than k_z"}
-  d_pen: {value: 2.0e4, unit: N*s/m, description: "penalty damping of the constraint in x and y",
+  d_pen: {value: 2.0e+4, unit: N*s/m, description: "penalty damping of the constraint in x and y",
           source: "§1.4: much higher than d_z"}
 elements:
   vb:  {type: "1", dim: 3, description: "body-side velocity"}
