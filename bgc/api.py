@@ -15,6 +15,7 @@ from .ir import BondGraph, CausalGraph, EquationSet, StateEquations
 from .passes.build import build_graph
 from .passes.causality import assign_causality
 from .passes.elaborate import elaborate
+from .passes.multibond import expand_multibonds
 from .passes.equations import derive_equations
 from .passes.reduce import reduce_equations
 from .schema import validate_model
@@ -62,7 +63,11 @@ class CheckReport:
             entry["states"] = [x for x in self.states if x.startswith(inst.path + ".")]
             ports = []
             for port, target in inst.ports.items():
-                for bond in inst.port_bonds.get(port) or [None]:  # a junction port may take several
+                bonds = inst.port_bonds.get(port) or [None]  # a junction port may take several
+                # a multibond at a vector port is its component bonds (b3.x, b3.y, …)
+                bonds = [n for b in bonds for n in ([b] if b is None or b in by_name else
+                                                    [k for k in by_name if k.startswith(b + ".")] or [b])]
+                for bond in bonds:
                     row = {"port": port, "target": target, "bond": bond}
                     pair = by_name.get(bond)
                     if pair and pair[1].effort_end in (0, 1):
@@ -132,6 +137,11 @@ def load_model(path: str | Path, text: str | None = None) -> tuple[BondGraph | N
     doc, d = elaborate(doc)
     diags += d
     if has_errors(d) and not doc.hierarchy:
+        return None, doc, diags
+    doc, d = expand_multibonds(doc)
+    diags += d
+    if has_errors(d):  # vector parts that could not be expanded: the rest still gets its schema check,
+        diags += validate_model(doc)[1]  # but the graph would only add noise about their bonds
         return None, doc, diags
     spec, d = validate_model(doc)
     diags += d

@@ -213,10 +213,16 @@ class _Elaborator:
         flat, diags = self.run(def_doc, stack) if isinstance(def_doc.data, dict) and any(
             def_doc.data.get(k) for k in _DROP) else (def_doc, [])
         if not has_errors(diags):
-            spec, d = validate_model(flat)
+            # checked with its vector parts expanded; merged unexpanded, so that the user's
+            # vector bonds to its ports are expanded together with it
+            from .multibond import expand_multibonds
+            scalar, d = expand_multibonds(flat)
             diags += d
-            if spec is not None and not has_errors(d):
-                _, d = build_graph(spec, flat)
+            expanded = not has_errors(d)
+            spec, d = validate_model(scalar)
+            diags += d
+            if spec is not None and expanded and not has_errors(d):
+                _, d = build_graph(spec, scalar)
                 diags += d
         ok = not has_errors(diags)
         self.checked[key] = (flat, ok)
@@ -364,6 +370,7 @@ class _Elaborator:
                     hierarchy.broken.add(inst)
                     continue
                 ports = ports_of.get(inst, {})
+                port, dot, comp = port.partition(".")  # 'hub.x': one component of a vector port
                 if port not in ports:
                     close = difflib.get_close_matches(port, list(ports), n=1)
                     have = ", ".join(ports) or "none"
@@ -377,7 +384,7 @@ class _Elaborator:
                     hierarchy.quiet |= {t.rpartition(".")[0] if t.rpartition(".")[0] not in ("", inst) else t
                                         for t in ports.values()} | set(ports.values())
                     continue
-                new.append((ports[port], loc))
+                new.append((ports[port] + dot + comp, loc))
                 owner = by_path[inst]
                 bname = entry.get("name") if isinstance(entry, dict) and isinstance(entry.get("name"), str) \
                     else f"b{i + 1}"
@@ -402,8 +409,9 @@ class _Elaborator:
                 target = v.get("to") if isinstance(v, dict) else v
                 if isinstance(target, str):
                     inst, port = _split_end(target.strip())
+                    port, dot, comp = port.partition(".")  # 'body.hub.x': a component of a vector port
                     if inst in ports_of and port in ports_of[inst]:
-                        target = ports_of[inst][port]
+                        target = ports_of[inst][port] + dot + comp
                     elif inst in instances and inst not in broken:
                         diags.append(error("BGC204", f"port '{p}': instance '{inst}' has no port '{port}'",
                                            doc.span(("ports", p)), subject=p))
