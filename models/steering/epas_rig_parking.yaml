@@ -1,8 +1,8 @@
 # yaml-language-server: $schema=../../schemas/bgc-scenario.schema.json
 # Parking: the driver turns the steering wheel by 90° in 1 s (from t = 0.2 s) and holds it
 # against the high self-aligning stiffness of tyres scrubbing at standstill, 4 kN m/rad
-# per wheel (twice the driving value). At rest the pinion carries about 48 N m, the driver
-# about 5.8 N m of it (the boost curve the rest).
+# per wheel (twice the driving value). At rest the pinion carries 44.2 N m, the driver
+# 5.35 N m of it (the boost curve the rest: 8.25 times less than the pinion torque).
 bgc: 1
 scenario: epas_rig_parking
 model: epas_rig.yaml
