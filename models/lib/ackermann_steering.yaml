@@ -1,8 +1,8 @@
 # yaml-language-server: $schema=../../schemas/bgc-model.schema.json
 # Ackermann steering (library submodel, chapter §1.6, Fig. 6.8, Eq. 6.12-6.13):
 #
-#   port steering_wheel  1_sw{I: J_st} -> TF:ratio -> 1_st -> MTF:mtf_l -> 1_l  port left
-#                                                          -> MTF:mtf_r -> 1_r  port right
+#   port steering_wheel  1_sw{I: handwheel (J_st)} -> TF:ratio -> 1_st -> MTF:mtf_l -> 1_l  port left
+#                                                                      -> MTF:mtf_r -> 1_r  port right
 #
 #   port steering_wheel (1-junction j_sw: steering-wheel angular speed, driver torque):
 #        power flows IN here (`- driver -> steer.steering_wheel`)
@@ -57,7 +57,7 @@ parameters:
   c:    {value: 0.7, unit: m, description: half track width, source: "§1.15.1 of the chapter (c = 0.7 m)"}
 elements:
   j_sw:   {type: "1", description: steering-wheel angular speed}
-  wheel:  {type: I, inertia: J_st, description: "steering wheel and column inertia (state: angular momentum)"}
+  handwheel: {type: I, inertia: J_st, description: "steering wheel and column inertia (state: angular momentum)"}
   ratio:  {type: TF, ratio: 1 / n_st,
            description: "steering ratio: central steer rate = steering-wheel rate / n_st, torque x n_st"}
   j_st:   {type: "1", description: "central (bicycle-model) steering rate"}
@@ -74,7 +74,7 @@ signals:
   theta_l:  {type: integrator, input: "mtf_l.out.f", description: "left road-wheel angle θ_l [rad]"}
   theta_r:  {type: integrator, input: "mtf_r.out.f", description: "right road-wheel angle θ_r [rad]"}
 bonds:
-  - j_sw -> wheel
+  - j_sw -> handwheel
   - j_sw -> ratio.in
   - ratio.out -> j_st
   - j_st -> mtf_l.in

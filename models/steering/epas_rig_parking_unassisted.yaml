@@ -1,8 +1,8 @@
 # yaml-language-server: $schema=../../schemas/bgc-scenario.schema.json
 # The parking manoeuvre of epas_rig_parking.yaml with the assist off (the motor turns
 # freely): the driver carries the whole pinion torque, 33 N m, six times the assisted
-# effort although the wheels turn less (torsion bar and arms twist more: 3.9° instead of
-# 5.2° at the wheels); per unit rack force the assist cuts the effort by 8.25.
+# effort although the wheels turn less (torsion bar and arms twist more: 4.0° instead of
+# 5.3° at the left wheel); per unit rack force the assist cuts the effort by 8.25.
 bgc: 1
 scenario: epas_rig_parking_unassisted
 model: epas_rig.yaml

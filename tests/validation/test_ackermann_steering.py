@@ -111,7 +111,7 @@ def test_energy_audit_closes(run_scenario, scenario):
     assert abs(bal["residual"]) < 1e-8 * bal["supplied"], bal
     k_sa = 500.0 if "ramp" in scenario else 2000.0
     k_arm = 0.0 if "torque" in scenario else K_ARM
-    stored = (0.5 * r.signal("steer.wheel.p").values ** 2 / J_ST
+    stored = (0.5 * r.signal("steer.handwheel.p").values ** 2 / J_ST
               + 0.5 * k_sa * (r.signal("align_l.q").values ** 2 + r.signal("align_r.q").values ** 2)
               + 0.5 * k_arm * r.signal("arm.q").values ** 2)
     np.testing.assert_allclose(r.signal("audit.stored").values, stored, rtol=1e-9, atol=1e-12)

@@ -15,7 +15,7 @@
 #     x[0]  arm.q                displacement (∫ flow) of C 'arm'
 #     x[1]  align_l.q            displacement (∫ flow) of C 'align_l'
 #     x[2]  align_r.q            displacement (∫ flow) of C 'align_r'
-#     x[3]  steer.wheel.p        momentum (∫ effort) of I 'steer.wheel'
+#     x[3]  steer.handwheel.p    momentum (∫ effort) of I 'steer.handwheel'
 #     x[4]  steer.theta_st.x     state 'x' of integrator signal 'steer.theta_st'
 #     x[5]  steer.theta_l.x      state 'x' of integrator signal 'steer.theta_l'
 #     x[6]  steer.theta_r.x      state 'x' of integrator signal 'steer.theta_r'
@@ -42,8 +42,8 @@ MODEL = 'ackermann_rig'
 MODEL_SHA256 = '7c296ad4b560b56f1abadb63d4fbbc0c3ace654c25d6e03c8874c4564260f534'
 BGC_VERSION = '0.1.0'
 CODEGEN_VERSION = 2
-STATES = ('arm.q', 'align_l.q', 'align_r.q', 'steer.wheel.p', 'steer.theta_st.x', 'steer.theta_l.x', 'steer.theta_r.x')
-STATE_DESCRIPTIONS = ("displacement (∫ flow) of C 'arm'", "displacement (∫ flow) of C 'align_l'", "displacement (∫ flow) of C 'align_r'", "momentum (∫ effort) of I 'steer.wheel'", "state 'x' of integrator signal 'steer.theta_st'", "state 'x' of integrator signal 'steer.theta_l'", "state 'x' of integrator signal 'steer.theta_r'")
+STATES = ('arm.q', 'align_l.q', 'align_r.q', 'steer.handwheel.p', 'steer.theta_st.x', 'steer.theta_l.x', 'steer.theta_r.x')
+STATE_DESCRIPTIONS = ("displacement (∫ flow) of C 'arm'", "displacement (∫ flow) of C 'align_l'", "displacement (∫ flow) of C 'align_r'", "momentum (∫ effort) of I 'steer.handwheel'", "state 'x' of integrator signal 'steer.theta_st'", "state 'x' of integrator signal 'steer.theta_l'", "state 'x' of integrator signal 'steer.theta_r'")
 INITIAL = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
 INPUTS = ('T_driver', 'w_hand')
 DISCRETE = ()
@@ -54,9 +54,9 @@ PARAMETER_UNITS = ('N*m/rad', 'N*m*s/rad', 'N*m/rad', 'N*m*s/rad', 'kg*m^2', '1'
 INPUT_DEFAULTS = (0.0, 0.0)
 DISCRETE_UNITS = ()
 INPUT_UNITS = ('N*m', 'rad/s')
-ELEMENT_KINDS = {'driver': 'Se', 'hand': 'Sf', 'j_hand': '1', 'arm_link': '0', 'j_twist': '1', 'arm': 'C', 'arm_damping': 'R', 'align_l': 'C', 'damp_l': 'R', 'align_r': 'C', 'damp_r': 'R', 'steer.j_sw': '1', 'steer.wheel': 'I', 'steer.ratio': 'TF', 'steer.j_st': '1', 'steer.mtf_l': 'MTF', 'steer.mtf_r': 'MTF', 'steer.j_l': '1', 'steer.j_r': '1'}
+ELEMENT_KINDS = {'driver': 'Se', 'hand': 'Sf', 'j_hand': '1', 'arm_link': '0', 'j_twist': '1', 'arm': 'C', 'arm_damping': 'R', 'align_l': 'C', 'damp_l': 'R', 'align_r': 'C', 'damp_r': 'R', 'steer.j_sw': '1', 'steer.handwheel': 'I', 'steer.ratio': 'TF', 'steer.j_st': '1', 'steer.mtf_l': 'MTF', 'steer.mtf_r': 'MTF', 'steer.j_l': '1', 'steer.j_r': '1'}
 BOND_NAMES = ('b1', 'b2', 'b3', 'b4', 'b5', 'b6', 'b7', 'b8', 'b9', 'b10', 'b11', 'steer.b1', 'steer.b2', 'steer.b3', 'steer.b4', 'steer.b5', 'steer.b6', 'steer.b7')
-UNITS = {'align_l.e': 'N*m', 'align_l.f': 'rad/s', 'align_l.p': 'N*m*s', 'align_l.q': 'rad', 'align_r.e': 'N*m', 'align_r.f': 'rad/s', 'align_r.p': 'N*m*s', 'align_r.q': 'rad', 'arm.e': 'N*m', 'arm.f': 'rad/s', 'arm.p': 'N*m*s', 'arm.q': 'rad', 'arm_damping.e': 'N*m', 'arm_damping.f': 'rad/s', 'arm_damping.p': 'N*m*s', 'arm_damping.q': 'rad', 'b1.e': 'N*m', 'b1.f': 'rad/s', 'b10.e': 'N*m', 'b10.f': 'rad/s', 'b11.e': 'N*m', 'b11.f': 'rad/s', 'b2.e': 'N*m', 'b2.f': 'rad/s', 'b3.e': 'N*m', 'b3.f': 'rad/s', 'b4.e': 'N*m', 'b4.f': 'rad/s', 'b5.e': 'N*m', 'b5.f': 'rad/s', 'b6.e': 'N*m', 'b6.f': 'rad/s', 'b7.e': 'N*m', 'b7.f': 'rad/s', 'b8.e': 'N*m', 'b8.f': 'rad/s', 'b9.e': 'N*m', 'b9.f': 'rad/s', 'damp_l.e': 'N*m', 'damp_l.f': 'rad/s', 'damp_l.p': 'N*m*s', 'damp_l.q': 'rad', 'damp_r.e': 'N*m', 'damp_r.f': 'rad/s', 'damp_r.p': 'N*m*s', 'damp_r.q': 'rad', 'driver.e': 'N*m', 'driver.f': 'rad/s', 'driver.p': 'N*m*s', 'driver.q': 'rad', 'hand.e': 'N*m', 'hand.f': 'rad/s', 'hand.p': 'N*m*s', 'hand.q': 'rad', 'steer.b1.e': 'N*m', 'steer.b1.f': 'rad/s', 'steer.b2.e': 'N*m', 'steer.b2.f': 'rad/s', 'steer.b3.e': '', 'steer.b3.f': '', 'steer.b4.e': '', 'steer.b4.f': '', 'steer.b5.e': '', 'steer.b5.f': '', 'steer.b6.e': 'N*m', 'steer.b6.f': 'rad/s', 'steer.b7.e': 'N*m', 'steer.b7.f': 'rad/s', 'steer.mtf_l.in.e': '', 'steer.mtf_l.in.f': '', 'steer.mtf_l.out.e': 'N*m', 'steer.mtf_l.out.f': 'rad/s', 'steer.mtf_r.in.e': '', 'steer.mtf_r.in.f': '', 'steer.mtf_r.out.e': 'N*m', 'steer.mtf_r.out.f': 'rad/s', 'steer.ratio.in.e': 'N*m', 'steer.ratio.in.f': 'rad/s', 'steer.ratio.out.e': '', 'steer.ratio.out.f': '', 'steer.wheel.e': 'N*m', 'steer.wheel.f': 'rad/s', 'steer.wheel.p': 'N*m*s', 'steer.wheel.q': 'rad'}
+UNITS = {'align_l.e': 'N*m', 'align_l.f': 'rad/s', 'align_l.p': 'N*m*s', 'align_l.q': 'rad', 'align_r.e': 'N*m', 'align_r.f': 'rad/s', 'align_r.p': 'N*m*s', 'align_r.q': 'rad', 'arm.e': 'N*m', 'arm.f': 'rad/s', 'arm.p': 'N*m*s', 'arm.q': 'rad', 'arm_damping.e': 'N*m', 'arm_damping.f': 'rad/s', 'arm_damping.p': 'N*m*s', 'arm_damping.q': 'rad', 'b1.e': 'N*m', 'b1.f': 'rad/s', 'b10.e': 'N*m', 'b10.f': 'rad/s', 'b11.e': 'N*m', 'b11.f': 'rad/s', 'b2.e': 'N*m', 'b2.f': 'rad/s', 'b3.e': 'N*m', 'b3.f': 'rad/s', 'b4.e': 'N*m', 'b4.f': 'rad/s', 'b5.e': 'N*m', 'b5.f': 'rad/s', 'b6.e': 'N*m', 'b6.f': 'rad/s', 'b7.e': 'N*m', 'b7.f': 'rad/s', 'b8.e': 'N*m', 'b8.f': 'rad/s', 'b9.e': 'N*m', 'b9.f': 'rad/s', 'damp_l.e': 'N*m', 'damp_l.f': 'rad/s', 'damp_l.p': 'N*m*s', 'damp_l.q': 'rad', 'damp_r.e': 'N*m', 'damp_r.f': 'rad/s', 'damp_r.p': 'N*m*s', 'damp_r.q': 'rad', 'driver.e': 'N*m', 'driver.f': 'rad/s', 'driver.p': 'N*m*s', 'driver.q': 'rad', 'hand.e': 'N*m', 'hand.f': 'rad/s', 'hand.p': 'N*m*s', 'hand.q': 'rad', 'steer.b1.e': 'N*m', 'steer.b1.f': 'rad/s', 'steer.b2.e': 'N*m', 'steer.b2.f': 'rad/s', 'steer.b3.e': '', 'steer.b3.f': '', 'steer.b4.e': '', 'steer.b4.f': '', 'steer.b5.e': '', 'steer.b5.f': '', 'steer.b6.e': 'N*m', 'steer.b6.f': 'rad/s', 'steer.b7.e': 'N*m', 'steer.b7.f': 'rad/s', 'steer.handwheel.e': 'N*m', 'steer.handwheel.f': 'rad/s', 'steer.handwheel.p': 'N*m*s', 'steer.handwheel.q': 'rad', 'steer.mtf_l.in.e': '', 'steer.mtf_l.in.f': '', 'steer.mtf_l.out.e': 'N*m', 'steer.mtf_l.out.f': 'rad/s', 'steer.mtf_r.in.e': '', 'steer.mtf_r.in.f': '', 'steer.mtf_r.out.e': 'N*m', 'steer.mtf_r.out.f': 'rad/s', 'steer.ratio.in.e': 'N*m', 'steer.ratio.in.f': 'rad/s', 'steer.ratio.out.e': '', 'steer.ratio.out.f': ''}
 SENSORS = {}
 
 
@@ -73,16 +73,16 @@ LINEAR = False
 
 def rhs(t, x, u, p):
     """State derivatives dx/dt; x, u, p are sequences of floats in the orders above."""
-    arm__q, align_l__q, align_r__q, steer__wheel__p, steer__theta_st__x, steer__theta_l__x, steer__theta_r__x = x
+    arm__q, align_l__q, align_r__q, steer__handwheel__p, steer__theta_st__x, steer__theta_l__x, steer__theta_r__x = x
     T_driver, w_hand = u
     k_sa, c_sa, k_arm, c_arm, steer__J_st, steer__n_st, steer__L, steer__c = p
-    steer__wheel__f = steer__wheel__p/steer__J_st
+    steer__handwheel__f = steer__handwheel__p/steer__J_st
     arm__e = arm__q*k_arm
-    b5__f = w_hand - steer__wheel__f
+    b5__f = w_hand - steer__handwheel__f
     arm_damping__e = b5__f*c_arm
     b5__e = arm__e + arm_damping__e
     align_l__e = align_l__q*k_sa
-    steer__ratio__out__f = steer__wheel__f/steer__n_st
+    steer__ratio__out__f = steer__handwheel__f/steer__n_st
     steer__mtf_l__out__f = steer__ratio__out__f*(steer__L*math.cos(steer__theta_l__x)**2 + steer__c*math.cos(steer__theta_l__x)*math.sin(steer__theta_l__x))/(steer__L*math.cos(steer__theta_st__x)**2 - steer__c*math.cos(steer__theta_st__x)*math.sin(steer__theta_st__x))
     damp_l__e = c_sa*steer__mtf_l__out__f
     align_r__e = align_r__q*k_sa
@@ -107,15 +107,15 @@ _JAC_COLS = numpy.repeat(numpy.arange(7), numpy.diff(JAC_INDPTR))
 
 def jac_values(t, x, u, p):
     """∂(dx/dt)/∂x, derived symbolically: the nonzero entries in the CSC order of JAC_INDPTR, JAC_INDICES."""
-    _, align_l__q, align_r__q, steer__wheel__p, steer__theta_st__x, steer__theta_l__x, steer__theta_r__x = x
+    _, align_l__q, align_r__q, steer__handwheel__p, steer__theta_st__x, steer__theta_l__x, steer__theta_r__x = x
     _, _ = u
     k_sa, c_sa, k_arm, c_arm, steer__J_st, steer__n_st, steer__L, steer__c = p
-    steer__wheel__f = steer__wheel__p/steer__J_st
-    _d3_steer__wheel__f = 1/steer__J_st
-    _d3_arm_damping__e = -_d3_steer__wheel__f*c_arm
+    steer__handwheel__f = steer__handwheel__p/steer__J_st
+    _d3_steer__handwheel__f = 1/steer__J_st
+    _d3_arm_damping__e = -_d3_steer__handwheel__f*c_arm
     align_l__e = align_l__q*k_sa
-    steer__ratio__out__f = steer__wheel__f/steer__n_st
-    _d3_steer__ratio__out__f = _d3_steer__wheel__f/steer__n_st
+    steer__ratio__out__f = steer__handwheel__f/steer__n_st
+    _d3_steer__ratio__out__f = _d3_steer__handwheel__f/steer__n_st
     steer__mtf_l__out__f = steer__ratio__out__f*(steer__L*math.cos(steer__theta_l__x)**2 + steer__c*math.cos(steer__theta_l__x)*math.sin(steer__theta_l__x))/(steer__L*math.cos(steer__theta_st__x)**2 - steer__c*math.cos(steer__theta_st__x)*math.sin(steer__theta_st__x))
     _d3_steer__mtf_l__out__f = _d3_steer__ratio__out__f*(steer__L*math.cos(steer__theta_l__x)**2 + steer__c*math.cos(steer__theta_l__x)*math.sin(steer__theta_l__x))/(steer__L*math.cos(steer__theta_st__x)**2 - steer__c*math.cos(steer__theta_st__x)*math.sin(steer__theta_st__x))
     _d4_steer__mtf_l__out__f = -steer__ratio__out__f*(steer__L*math.cos(steer__theta_l__x)**2 + steer__c*math.cos(steer__theta_l__x)*math.sin(steer__theta_l__x))*(steer__c*math.sin(steer__theta_st__x)**2 - steer__c*math.cos(steer__theta_st__x)**2 - 2*steer__L*math.cos(steer__theta_st__x)*math.sin(steer__theta_st__x))/(steer__L*math.cos(steer__theta_st__x)**2 - steer__c*math.cos(steer__theta_st__x)*math.sin(steer__theta_st__x))**2
@@ -153,7 +153,7 @@ def jac_values(t, x, u, p):
     _d6_steer__ratio__in__e = _d6_steer__mtf_r__in__e/steer__n_st
     _d3_steer__b1__e = _d3_arm_damping__e - _d3_steer__ratio__in__e
     _v = [
-        k_arm, -_d1_steer__ratio__in__e, -_d2_steer__ratio__in__e, -_d3_steer__wheel__f, _d3_steer__mtf_l__out__f, _d3_steer__mtf_r__out__f, _d3_steer__b1__e, _d3_steer__ratio__out__f,
+        k_arm, -_d1_steer__ratio__in__e, -_d2_steer__ratio__in__e, -_d3_steer__handwheel__f, _d3_steer__mtf_l__out__f, _d3_steer__mtf_r__out__f, _d3_steer__b1__e, _d3_steer__ratio__out__f,
         _d3_steer__mtf_l__out__f, _d3_steer__mtf_r__out__f, _d4_steer__mtf_l__out__f, _d4_steer__mtf_r__out__f, -_d4_steer__ratio__in__e, _d4_steer__mtf_l__out__f, _d4_steer__mtf_r__out__f, _d5_steer__mtf_l__out__f,
         -_d5_steer__ratio__in__e, _d5_steer__mtf_l__out__f, _d6_steer__mtf_r__out__f, -_d6_steer__ratio__in__e, _d6_steer__mtf_r__out__f,
     ]
@@ -167,7 +167,7 @@ def jac(t, x, u, p):
     return _J
 
 
-SIGNALS = ('driver.e', 'b1.e', 'steer.wheel.f', 'steer.b1.f', 'b1.f', 'driver.f', 'hand.f', 'arm.e', 'b6.e', 'b2.f', 'b3.f', 'b4.f', 'b5.f', 'b7.f', 'arm_damping.f', 'arm_damping.e', 'b7.e', 'b5.e', 'b3.e', 'b2.e', 'hand.e', 'b4.e', 'b6.f', 'arm.f', 'align_l.e', 'b8.e', 'steer.b2.f', 'steer.ratio.in.f', 'steer.ratio.out.f', 'steer.b3.f', 'steer.b4.f', 'steer.mtf_l.in.f', 'steer.theta_st', 'steer.theta_l', 'steer.mtf_l.out.f', 'steer.b6.f', 'b8.f', 'align_l.f', 'b9.f', 'damp_l.f', 'damp_l.e', 'b9.e', 'align_r.e', 'b10.e', 'steer.b5.f', 'steer.mtf_r.in.f', 'steer.theta_r', 'steer.mtf_r.out.f', 'steer.b7.f', 'b10.f', 'align_r.f', 'b11.f', 'damp_r.f', 'damp_r.e', 'b11.e', 'steer.b6.e', 'steer.mtf_l.out.e', 'steer.mtf_l.in.e', 'steer.b4.e', 'steer.b7.e', 'steer.mtf_r.out.e', 'steer.mtf_r.in.e', 'steer.b5.e', 'steer.b3.e', 'steer.ratio.out.e', 'steer.ratio.in.e', 'steer.b2.e', 'steer.b1.e', 'steer.wheel.e')
+SIGNALS = ('driver.e', 'b1.e', 'steer.handwheel.f', 'steer.b1.f', 'b1.f', 'driver.f', 'hand.f', 'arm.e', 'b6.e', 'b2.f', 'b3.f', 'b4.f', 'b5.f', 'b7.f', 'arm_damping.f', 'arm_damping.e', 'b7.e', 'b5.e', 'b3.e', 'b2.e', 'hand.e', 'b4.e', 'b6.f', 'arm.f', 'align_l.e', 'b8.e', 'steer.b2.f', 'steer.ratio.in.f', 'steer.ratio.out.f', 'steer.b3.f', 'steer.b4.f', 'steer.mtf_l.in.f', 'steer.theta_st', 'steer.theta_l', 'steer.mtf_l.out.f', 'steer.b6.f', 'b8.f', 'align_l.f', 'b9.f', 'damp_l.f', 'damp_l.e', 'b9.e', 'align_r.e', 'b10.e', 'steer.b5.f', 'steer.mtf_r.in.f', 'steer.theta_r', 'steer.mtf_r.out.f', 'steer.b7.f', 'b10.f', 'align_r.f', 'b11.f', 'damp_r.f', 'damp_r.e', 'b11.e', 'steer.b6.e', 'steer.mtf_l.out.e', 'steer.mtf_l.in.e', 'steer.b4.e', 'steer.b7.e', 'steer.mtf_r.out.e', 'steer.mtf_r.in.e', 'steer.b5.e', 'steer.b3.e', 'steer.ratio.out.e', 'steer.ratio.in.e', 'steer.b2.e', 'steer.b1.e', 'steer.handwheel.e')
 
 
 def signals(t, _X, _U, p):
@@ -175,17 +175,17 @@ def signals(t, _X, _U, p):
     t = numpy.asarray(t, dtype=float)
     _X = numpy.asarray(_X, dtype=float).reshape(7, -1)
     _U = numpy.asarray(_U, dtype=float).reshape(2, -1)
-    arm__q, align_l__q, align_r__q, steer__wheel__p, steer__theta_st__x, steer__theta_l__x, steer__theta_r__x = _X
+    arm__q, align_l__q, align_r__q, steer__handwheel__p, steer__theta_st__x, steer__theta_l__x, steer__theta_r__x = _X
     T_driver, w_hand = _U
     k_sa, c_sa, k_arm, c_arm, steer__J_st, steer__n_st, steer__L, steer__c = p
     _full = numpy.ones_like(t)
-    steer__wheel__f = steer__wheel__p/steer__J_st
+    steer__handwheel__f = steer__handwheel__p/steer__J_st
     arm__e = arm__q*k_arm
-    b5__f = w_hand - steer__wheel__f
+    b5__f = w_hand - steer__handwheel__f
     arm_damping__e = b5__f*c_arm
     b5__e = arm__e + arm_damping__e
     align_l__e = align_l__q*k_sa
-    steer__ratio__out__f = steer__wheel__f/steer__n_st
+    steer__ratio__out__f = steer__handwheel__f/steer__n_st
     steer__mtf_l__out__f = steer__ratio__out__f*(steer__L*numpy.cos(steer__theta_l__x)**2 + steer__c*numpy.cos(steer__theta_l__x)*numpy.sin(steer__theta_l__x))/(steer__L*numpy.cos(steer__theta_st__x)**2 - steer__c*numpy.cos(steer__theta_st__x)*numpy.sin(steer__theta_st__x))
     damp_l__e = c_sa*steer__mtf_l__out__f
     align_r__e = align_r__q*k_sa
@@ -199,10 +199,10 @@ def signals(t, _X, _U, p):
     steer__ratio__in__e = steer__b3__e/steer__n_st
     steer__b1__e = T_driver + b5__e - steer__ratio__in__e
     _values = (
-        T_driver, T_driver, steer__wheel__f, steer__wheel__f, steer__wheel__f, steer__wheel__f, w_hand, arm__e,
-        arm__e, w_hand, w_hand, steer__wheel__f, b5__f, b5__f, b5__f, arm_damping__e,
+        T_driver, T_driver, steer__handwheel__f, steer__handwheel__f, steer__handwheel__f, steer__handwheel__f, w_hand, arm__e,
+        arm__e, w_hand, w_hand, steer__handwheel__f, b5__f, b5__f, b5__f, arm_damping__e,
         arm_damping__e, b5__e, b5__e, b5__e, b5__e, b5__e, b5__f, b5__f,
-        align_l__e, align_l__e, steer__wheel__f, steer__wheel__f, steer__ratio__out__f, steer__ratio__out__f, steer__ratio__out__f, steer__ratio__out__f,
+        align_l__e, align_l__e, steer__handwheel__f, steer__handwheel__f, steer__ratio__out__f, steer__ratio__out__f, steer__ratio__out__f, steer__ratio__out__f,
         steer__theta_st__x, steer__theta_l__x, steer__mtf_l__out__f, steer__mtf_l__out__f, steer__mtf_l__out__f, steer__mtf_l__out__f, steer__mtf_l__out__f, steer__mtf_l__out__f,
         damp_l__e, damp_l__e, align_r__e, align_r__e, steer__ratio__out__f, steer__ratio__out__f, steer__theta_r__x, steer__mtf_r__out__f,
         steer__mtf_r__out__f, steer__mtf_r__out__f, steer__mtf_r__out__f, steer__mtf_r__out__f, steer__mtf_r__out__f, damp_r__e, damp_r__e, steer__b6__e,
@@ -212,7 +212,7 @@ def signals(t, _X, _U, p):
     return {_name: _full * _value for _name, _value in zip(SIGNALS, _values)}
 
 
-ENERGIES = ('arm', 'align_l', 'align_r', 'steer.wheel')
+ENERGIES = ('arm', 'align_l', 'align_r', 'steer.handwheel')
 SOURCES = ('driver', 'hand')
 DISSIPATORS = ('arm_damping', 'damp_l', 'damp_r')
 
@@ -221,14 +221,14 @@ def energies(t, _X, _U, p):
     """Stored energy of each integral C and I element: dict name -> array (m,)."""
     t = numpy.asarray(t, dtype=float)
     _X = numpy.asarray(_X, dtype=float).reshape(7, -1)
-    arm__q, align_l__q, align_r__q, steer__wheel__p, steer__theta_st__x, steer__theta_l__x, steer__theta_r__x = _X
+    arm__q, align_l__q, align_r__q, steer__handwheel__p, steer__theta_st__x, steer__theta_l__x, steer__theta_r__x = _X
     k_sa, c_sa, k_arm, c_arm, steer__J_st, steer__n_st, steer__L, steer__c = p
     _full = numpy.ones_like(t)
     return {
         'arm': _full * ((1/2)*k_arm*arm__q**2),
         'align_l': _full * ((1/2)*k_sa*align_l__q**2),
         'align_r': _full * ((1/2)*k_sa*align_r__q**2),
-        'steer.wheel': _full * ((1/2)*steer__wheel__p**2/steer__J_st),
+        'steer.handwheel': _full * ((1/2)*steer__handwheel__p**2/steer__J_st),
     }
 
 
@@ -237,22 +237,22 @@ def powers(t, _X, _U, p):
     t = numpy.asarray(t, dtype=float)
     _X = numpy.asarray(_X, dtype=float).reshape(7, -1)
     _U = numpy.asarray(_U, dtype=float).reshape(2, -1)
-    arm__q, align_l__q, align_r__q, steer__wheel__p, steer__theta_st__x, steer__theta_l__x, steer__theta_r__x = _X
+    arm__q, align_l__q, align_r__q, steer__handwheel__p, steer__theta_st__x, steer__theta_l__x, steer__theta_r__x = _X
     T_driver, w_hand = _U
     k_sa, c_sa, k_arm, c_arm, steer__J_st, steer__n_st, steer__L, steer__c = p
     _full = numpy.ones_like(t)
-    steer__wheel__f = steer__wheel__p/steer__J_st
+    steer__handwheel__f = steer__handwheel__p/steer__J_st
     arm__e = arm__q*k_arm
-    b5__f = w_hand - steer__wheel__f
+    b5__f = w_hand - steer__handwheel__f
     arm_damping__e = b5__f*c_arm
     b5__e = arm__e + arm_damping__e
-    steer__ratio__out__f = steer__wheel__f/steer__n_st
+    steer__ratio__out__f = steer__handwheel__f/steer__n_st
     steer__mtf_l__out__f = steer__ratio__out__f*(steer__L*numpy.cos(steer__theta_l__x)**2 + steer__c*numpy.cos(steer__theta_l__x)*numpy.sin(steer__theta_l__x))/(steer__L*numpy.cos(steer__theta_st__x)**2 - steer__c*numpy.cos(steer__theta_st__x)*numpy.sin(steer__theta_st__x))
     damp_l__e = c_sa*steer__mtf_l__out__f
     steer__mtf_r__out__f = steer__ratio__out__f*(steer__L*numpy.cos(steer__theta_r__x)**2 - steer__c*numpy.cos(steer__theta_r__x)*numpy.sin(steer__theta_r__x))/(steer__L*numpy.cos(steer__theta_st__x)**2 + steer__c*numpy.cos(steer__theta_st__x)*numpy.sin(steer__theta_st__x))
     damp_r__e = c_sa*steer__mtf_r__out__f
     return {
-        'driver': _full * (T_driver*steer__wheel__f),
+        'driver': _full * (T_driver*steer__handwheel__f),
         'hand': _full * (b5__e*w_hand),
         'arm_damping': _full * (arm_damping__e*b5__f),
         'damp_l': _full * (damp_l__e*steer__mtf_l__out__f),
@@ -269,16 +269,16 @@ _AUDIT_JAC_COLS = numpy.repeat(numpy.arange(7), numpy.diff(AUDIT_JAC_INDPTR))
 
 def audit_jac_values(t, x, u, p):
     """∂(supplied, dissipated power)/∂x: the nonzero entries in the CSC order of AUDIT_JAC_INDPTR, AUDIT_JAC_INDICES."""
-    _, _, _, steer__wheel__p, steer__theta_st__x, steer__theta_l__x, steer__theta_r__x = x
+    _, _, _, steer__handwheel__p, steer__theta_st__x, steer__theta_l__x, steer__theta_r__x = x
     T_driver, w_hand = u
     _, c_sa, k_arm, c_arm, steer__J_st, steer__n_st, steer__L, steer__c = p
-    steer__wheel__f = steer__wheel__p/steer__J_st
-    _d3_steer__wheel__f = 1/steer__J_st
-    b5__f = w_hand - steer__wheel__f
+    steer__handwheel__f = steer__handwheel__p/steer__J_st
+    _d3_steer__handwheel__f = 1/steer__J_st
+    b5__f = w_hand - steer__handwheel__f
     arm_damping__e = b5__f*c_arm
-    _d3_arm_damping__e = -_d3_steer__wheel__f*c_arm
-    steer__ratio__out__f = steer__wheel__f/steer__n_st
-    _d3_steer__ratio__out__f = _d3_steer__wheel__f/steer__n_st
+    _d3_arm_damping__e = -_d3_steer__handwheel__f*c_arm
+    steer__ratio__out__f = steer__handwheel__f/steer__n_st
+    _d3_steer__ratio__out__f = _d3_steer__handwheel__f/steer__n_st
     steer__mtf_l__out__f = steer__ratio__out__f*(steer__L*math.cos(steer__theta_l__x)**2 + steer__c*math.cos(steer__theta_l__x)*math.sin(steer__theta_l__x))/(steer__L*math.cos(steer__theta_st__x)**2 - steer__c*math.cos(steer__theta_st__x)*math.sin(steer__theta_st__x))
     _d3_steer__mtf_l__out__f = _d3_steer__ratio__out__f*(steer__L*math.cos(steer__theta_l__x)**2 + steer__c*math.cos(steer__theta_l__x)*math.sin(steer__theta_l__x))/(steer__L*math.cos(steer__theta_st__x)**2 - steer__c*math.cos(steer__theta_st__x)*math.sin(steer__theta_st__x))
     _d4_steer__mtf_l__out__f = -steer__ratio__out__f*(steer__L*math.cos(steer__theta_l__x)**2 + steer__c*math.cos(steer__theta_l__x)*math.sin(steer__theta_l__x))*(steer__c*math.sin(steer__theta_st__x)**2 - steer__c*math.cos(steer__theta_st__x)**2 - 2*steer__L*math.cos(steer__theta_st__x)*math.sin(steer__theta_st__x))/(steer__L*math.cos(steer__theta_st__x)**2 - steer__c*math.cos(steer__theta_st__x)*math.sin(steer__theta_st__x))**2
@@ -296,7 +296,7 @@ def audit_jac_values(t, x, u, p):
     _d4_damp_r__e = _d4_steer__mtf_r__out__f*c_sa
     _d6_damp_r__e = _d6_steer__mtf_r__out__f*c_sa
     _v = [
-        k_arm*w_hand, T_driver*_d3_steer__wheel__f + _d3_arm_damping__e*w_hand, _d3_arm_damping__e*b5__f + _d3_damp_l__e*steer__mtf_l__out__f + _d3_damp_r__e*steer__mtf_r__out__f + _d3_steer__mtf_l__out__f*damp_l__e + _d3_steer__mtf_r__out__f*damp_r__e - _d3_steer__wheel__f*arm_damping__e, _d4_damp_l__e*steer__mtf_l__out__f + _d4_damp_r__e*steer__mtf_r__out__f + _d4_steer__mtf_l__out__f*damp_l__e + _d4_steer__mtf_r__out__f*damp_r__e, _d5_damp_l__e*steer__mtf_l__out__f + _d5_steer__mtf_l__out__f*damp_l__e, _d6_damp_r__e*steer__mtf_r__out__f + _d6_steer__mtf_r__out__f*damp_r__e,
+        k_arm*w_hand, T_driver*_d3_steer__handwheel__f + _d3_arm_damping__e*w_hand, _d3_arm_damping__e*b5__f + _d3_damp_l__e*steer__mtf_l__out__f + _d3_damp_r__e*steer__mtf_r__out__f + _d3_steer__mtf_l__out__f*damp_l__e + _d3_steer__mtf_r__out__f*damp_r__e - _d3_steer__handwheel__f*arm_damping__e, _d4_damp_l__e*steer__mtf_l__out__f + _d4_damp_r__e*steer__mtf_r__out__f + _d4_steer__mtf_l__out__f*damp_l__e + _d4_steer__mtf_r__out__f*damp_r__e, _d5_damp_l__e*steer__mtf_l__out__f + _d5_steer__mtf_l__out__f*damp_l__e, _d6_damp_r__e*steer__mtf_r__out__f + _d6_steer__mtf_r__out__f*damp_r__e,
     ]
     return numpy.array(_v, dtype=float)
 
@@ -310,20 +310,20 @@ def audit_jac(t, x, u, p):
 
 def audit_powers(t, x, u, p):
     """(total power supplied by sources, total power dissipated by R elements)."""
-    arm__q, _, _, steer__wheel__p, steer__theta_st__x, steer__theta_l__x, steer__theta_r__x = x
+    arm__q, _, _, steer__handwheel__p, steer__theta_st__x, steer__theta_l__x, steer__theta_r__x = x
     T_driver, w_hand = u
     _, c_sa, k_arm, c_arm, steer__J_st, steer__n_st, steer__L, steer__c = p
-    steer__wheel__f = steer__wheel__p/steer__J_st
+    steer__handwheel__f = steer__handwheel__p/steer__J_st
     arm__e = arm__q*k_arm
-    b5__f = w_hand - steer__wheel__f
+    b5__f = w_hand - steer__handwheel__f
     arm_damping__e = b5__f*c_arm
     b5__e = arm__e + arm_damping__e
-    steer__ratio__out__f = steer__wheel__f/steer__n_st
+    steer__ratio__out__f = steer__handwheel__f/steer__n_st
     steer__mtf_l__out__f = steer__ratio__out__f*(steer__L*math.cos(steer__theta_l__x)**2 + steer__c*math.cos(steer__theta_l__x)*math.sin(steer__theta_l__x))/(steer__L*math.cos(steer__theta_st__x)**2 - steer__c*math.cos(steer__theta_st__x)*math.sin(steer__theta_st__x))
     damp_l__e = c_sa*steer__mtf_l__out__f
     steer__mtf_r__out__f = steer__ratio__out__f*(steer__L*math.cos(steer__theta_r__x)**2 - steer__c*math.cos(steer__theta_r__x)*math.sin(steer__theta_r__x))/(steer__L*math.cos(steer__theta_st__x)**2 + steer__c*math.cos(steer__theta_st__x)*math.sin(steer__theta_st__x))
     damp_r__e = c_sa*steer__mtf_r__out__f
-    return (T_driver*steer__wheel__f + b5__e*w_hand, arm_damping__e*b5__f + damp_l__e*steer__mtf_l__out__f + damp_r__e*steer__mtf_r__out__f)
+    return (T_driver*steer__handwheel__f + b5__e*w_hand, arm_damping__e*b5__f + damp_l__e*steer__mtf_l__out__f + damp_r__e*steer__mtf_r__out__f)
 
 
 
