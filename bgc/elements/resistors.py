@@ -23,6 +23,12 @@ def _port_power(ctx):
 
 def _rs_relations(ctx):
     """RS: a resistor whose dissipated power leaves as entropy flow Ṡ = P/T at its heat port."""
+    if ctx.law is not None and ctx.law_key in ("effort", "flow"):
+        # a nonlinear law names its own variable `f` or `e` (resolved as X.f, X.e, the
+        # one-port names); on this two-port element they are the power port's variables
+        from ..naming import sym
+        name = ctx.el.name
+        ctx.law = ctx.law.xreplace({sym(f"{name}.e"): ctx.e("port"), sym(f"{name}.f"): ctx.f("port")})
     _r_relations(ctx)
     ctx.assign(ctx.f("heat"), ctx.e("port") * ctx.f("port") / ctx.e("heat"))
 
