@@ -81,7 +81,7 @@ def _point(mod, rng):
     return float(rng.uniform(0.0, 2.0)), x, u, p
 
 
-def _close(got, want, what, blocks: bool):
+def _close(got, want, what, blocks: bool, rel: float | None = None):
     """Equal to rounding. The C and Python evaluate the same sorted assignments, but
     sympy.cse regroups products and sums, so results differ by a few ulps of the largest
     term: 1e-12 relative to the vector's largest entry (plus 1e-12 absolute) is ~5000 ulps.
@@ -95,7 +95,7 @@ def _close(got, want, what, blocks: bool):
     assert same_nan.all(), (what, got, want)
     finite = np.isfinite(want)
     scale = np.max(np.abs(want[finite])) if finite.any() else 0.0
-    rel = 1e-9 if blocks else 1e-12
+    rel = rel if rel is not None else (1e-9 if blocks else 1e-12)
     tol = rel * (np.abs(want) + scale) + 1e-12
     bad = finite & ~(np.abs(got - want) <= tol)
     assert not bad.any(), f"{what}: " + "; ".join(f"[{i}] C {got[i]!r} vs Python {want[i]!r}"
@@ -135,7 +135,11 @@ def test_c_agrees_with_python_module(path, built):
         _close(cm.powers(t, x, u, p), [float(np.ravel(pw[k])[0]) for k in pw], "powers", blocks)
         _close(cm.audit_powers(t, x, u, p), mod.audit_powers(t, X, U, P), "audit_powers", blocks)
         if hasattr(mod, "audit_jac"):
-            _close(cm.audit_jac(t, x, u, p), mod.audit_jac(t, X, U, P), "audit_jac", blocks)
+            # the dissipated row sums port powers of energy-conserving fields (heat conduction,
+            # Ṡ_a T_a + Ṡ_b T_b = 0) whose terms cancel: its rounding is that of terms up to
+            # 1e4 times the row's largest entry, hence 1e-10 (still far below any real error)
+            _close(cm.audit_jac(t, x, u, p), mod.audit_jac(t, X, U, P), "audit_jac", blocks,
+                   rel=max(1e-10, 1e-9 if blocks else 0.0))
         if mod.EVENTS:
             _close(cm.event_guards(t, x, u, p), mod.event_guards(t, X, U, P), "event_guards", blocks)
             for k, (_, _, targets) in enumerate(mod.EVENTS):
