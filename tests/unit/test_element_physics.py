@@ -89,6 +89,18 @@ bonds: [src -> X]""")],
   X: {type: RS, resistance: c}
   jt: {type: "0"}
   heat: {type: C, effort: "T0*exp(q/k)"}
+bonds: [src -> X.port, X.heat -> jt, jt -> heat]"""),
+           ("nonlinear effort law of its flow", """
+  src: {type: MSf, flow: u1}
+  X: {type: RS, effort: "c*f + f**3"}
+  jt: {type: "0"}
+  heat: {type: C, effort: "T0*exp(q/k)"}
+bonds: [src -> X.port, X.heat -> jt, jt -> heat]"""),
+           ("nonlinear flow law of its effort", """
+  src: {type: MSe, effort: u1}
+  X: {type: RS, flow: "c*sinh(e)"}
+  jt: {type: "0"}
+  heat: {type: C, effort: "T0*exp(q/k)"}
 bonds: [src -> X.port, X.heat -> jt, jt -> heat]""")],
     "RMTF": [("pos: lossy gear", """
   src: {type: MSf, flow: "u1**2"}
