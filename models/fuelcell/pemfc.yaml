@@ -55,7 +55,14 @@
 #
 # External load. An electronic load in current mode (a flow source drawing the input
 # i_load): the polarisation curve is a current staircase, the double-layer transient
-# a current step. Its effort is the terminal voltage V_cell.
+# a current step. Its effort is the terminal voltage V_cell. The current must stay
+# below the limiting current i_L·A (160 A), where Eq. 6.140 is not defined.
+#
+# Open-circuit voltage. With pure H2 and O2 at 1 bar and 80 °C the reversible voltage,
+# and so the open-circuit voltage of this model, is 1.183 V; the chapter's "around
+# 1.1 volts" (§9.7) is a round figure. Measured PEM cells show less (about 1.0 V) because
+# of hydrogen crossover and mixed potentials (Larminie & Dicks 2003, §3.5), which the
+# chapter's model does not include, and neither does this one.
 #
 # Thermal network (§9.9.3). Five lumped temperatures through the cell (anode end
 # plate, anode GDL + catalyst layer, membrane, cathode, cathode end plate), thermal

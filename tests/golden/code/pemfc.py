@@ -65,7 +65,7 @@ import math
 import numpy
 
 MODEL = 'pemfc'
-MODEL_SHA256 = 'bd0dd93a2f61af8b6b54809bdec2883fdae4cf58b1067b4e530cf83fb173b915'
+MODEL_SHA256 = '129b6124a038a7adfc06bf9e43f69fe6513ec224e204eaa228695fc2392c2943'
 BGC_VERSION = '0.1.0'
 CODEGEN_VERSION = 2
 STATES = ('dl_a.q', 'dl_c.q', 'plate_a.q', 'an.q', 'mem.q', 'ca.q', 'plate_c.q')
