@@ -177,13 +177,14 @@ def sweep(
 
 
 def sweep_map(
-    results: Path = typer.Argument(..., metavar="RESULTS.nc", help="a `bgc sweep` grid"),
+    results: Path = typer.Argument(..., metavar="RESULTS.nc", help="a `bgc sweep` results file"),
     z: str = typer.Argument(..., metavar="SUMMARY", help="a per-run variable (a --summary)"),
     output: Path = typer.Option(..., "-o", "--output", metavar="FILE", help="picture (.png, .svg, .pdf)"),
     x: Optional[str] = typer.Option(None, "--x", metavar="NAME", help="swept name on the x axis (default: first)"),
     y: Optional[str] = typer.Option(None, "--y", metavar="NAME", help="swept name on the y axis (default: second)"),
 ) -> None:
-    """Contour map of a per-run summary over two axes of a grid sweep."""
-    from ..sweep_plot import contour_map
-    path = contour_map(results, z, output, x, y)
+    """Picture of a per-run summary: a contour map over two axes of a grid sweep; for one
+    swept name (random draws, lists, tables) the summary against it and its histogram."""
+    from ..sweep_plot import sweep_picture
+    path = sweep_picture(results, z, output, x, y)
     print(f"wrote {path}")

@@ -45,11 +45,18 @@ def test_random_needs_runs_and_seed(tmp_path, capsys):
                      "-o", tmp_path / "r.nc")
     assert rc == 2 and "low < high" in err
     rc, stdout, err = run(capsys, "sweep", BUMP, "--random", "ks=normal:2e4:1e3", "--runs", "2", "--seed", "1",
-                          "--record", "body.f", "--t-end", "0.2", "-j", "1", "-o", tmp_path / "r.nc")
+                          "--record", "body.f", "--summary", "vmax=absmax:body.f", "--t-end", "0.2", "-j", "1",
+                          "-o", tmp_path / "r.nc")
     assert rc == 0, err
     with xr.open_dataset(tmp_path / "r.nc", engine="h5netcdf") as ds:
         expect = np.random.default_rng(1).normal(2e4, 1e3, size=2)
         assert np.array_equal(ds["ks"].values, expect)
+    # random draws have no grid: the picture is the summary against the draw, with its histogram
+    rc, stdout, err = run(capsys, "sweep-map", tmp_path / "r.nc", "vmax", "-o", tmp_path / "h.png")
+    assert rc == 0, err
+    assert (tmp_path / "h.png").read_bytes().startswith(b"\x89PNG")
+    rc, _, err = run(capsys, "sweep-map", tmp_path / "r.nc", "vmax", "--x", "cs", "-o", tmp_path / "h.png")
+    assert rc == 2 and "swept: ks" in err
 
 
 def test_usage_errors(tmp_path, capsys):
