@@ -36,7 +36,15 @@ _FORMAT_NAME = "bgc-results"
 _FORMAT_VERSION = 1
 
 # Root attributes that belong to the layout itself, not to the provenance.
-_RESERVED_ROOT = frozenset({"title", "bgc_format", "bgc_format_version", "bgc_provenance_types"})
+_RESERVED_ROOT = frozenset({"title", "Conventions", "bgc_format", "bgc_format_version", "bgc_provenance_types"})
+# The netCDF `Conventions` attribute names the conventions a file follows. Not CF: CF 1.10
+# (section 2.3) asks for names of letters, digits and underscores (ours are dotted), and
+# for units that UDUNITS parses on every variable (ours may be ""). The layout is bgc's own,
+# documented in docs/results.md, and versioned with the format.
+CONVENTIONS = f"{_FORMAT_NAME}-{_FORMAT_VERSION}"
+# An input's description is an attribute of /inputs beside the input itself: "description:"
+# cannot begin an input name (not an identifier) nor an encoded one (":" is percent-encoded).
+_INPUT_DESCRIPTION = "description:"
 _ENERGY_PREFIX = "energy_"
 _ENCODED_PREFIX = "bgc_"
 # Root names taken by the layout: a signal called like this is stored encoded.
@@ -113,6 +121,8 @@ class SimulationResult:
     # events that fired, in order: {"time": [...], "name": [...], "energy_jump": [...]} (see
     # docs/results.md); None for a model without events
     events: dict[str, list] | None = None
+    # the model's descriptions of its parameters and inputs (name -> text), where it gives them
+    descriptions: dict[str, str] | None = None
 
     def __post_init__(self) -> None:
         self.time = np.asarray(self.time, dtype=np.float64)
@@ -331,24 +341,31 @@ def _write(result: SimulationResult, f: h5py.File) -> None:
         d.dims[0].attach_scale(t)
         _set_str(d.attrs, "units", s.unit or "")
         _set_str(d.attrs, "description", s.description or "")
-        _set_str(d.attrs, "long_name", s.name)
+        _set_str(d.attrs, "long_name", s.description or s.name)  # what plot labels show
         _set_str(d.attrs, "bgc_name", s.name)
         _set_str(d.attrs, "bgc_kind", s.kind or "")
 
+    descriptions = result.descriptions or {}
     g = f.create_group("parameters", track_order=True)
     for name, (value, unit) in result.parameters.items():
         d = g.create_dataset(_encode_name(name), data=np.float64(value), dtype="<f8",
                              track_times=False, track_order=True)
         _set_str(d.attrs, "units", unit or "")
         _set_str(d.attrs, "bgc_name", name)
+        if descriptions.get(name):
+            _set_str(d.attrs, "description", descriptions[name])
+            _set_str(d.attrs, "long_name", descriptions[name])
 
     g = f.create_group("inputs", track_order=True)
     for name, text in result.inputs.items():
         if not isinstance(text, str):
             text = json.dumps(text, sort_keys=True)
         _set_str(g.attrs, _encode_name(name), text)
+        if descriptions.get(name):
+            _set_str(g.attrs, _INPUT_DESCRIPTION + name, descriptions[name])
 
     _set_str(f.attrs, "title", _title(result.provenance))
+    _set_str(f.attrs, "Conventions", CONVENTIONS)
     _set_str(f.attrs, "bgc_format", _FORMAT_NAME)
     f.attrs.create("bgc_format_version", np.int32(_FORMAT_VERSION))
     types: dict[str, str] = {}
@@ -535,16 +552,22 @@ def read_results(path) -> SimulationResult:
             ))
 
         parameters: dict[str, tuple[float, str]] = {}
+        descriptions: dict[str, str] = {}
         if isinstance(f.get("parameters"), h5py.Group):
             for h5name, obj in f["parameters"].items():
                 if isinstance(obj, h5py.Dataset) and obj.size == 1:
                     name = _text(obj.attrs, "bgc_name", _decode_name(h5name))
                     parameters[name] = (float(np.asarray(obj[()]).reshape(())), _text(obj.attrs, "units"))
+                    if _text(obj.attrs, "description"):
+                        descriptions[name] = _text(obj.attrs, "description")
 
         inputs: dict[str, str] = {}
         if isinstance(f.get("inputs"), h5py.Group):
             for h5name, value in f["inputs"].attrs.items():
-                inputs[_decode_name(h5name)] = str(_plain(value))
+                if h5name.startswith(_INPUT_DESCRIPTION):
+                    descriptions[h5name[len(_INPUT_DESCRIPTION):]] = str(_plain(value))
+                else:
+                    inputs[_decode_name(h5name)] = str(_plain(value))
 
         events = None
         if isinstance(f.get("events"), h5py.Group) and "time" in f["events"]:
@@ -578,5 +601,6 @@ def read_results(path) -> SimulationResult:
             provenance[key] = value
 
     return SimulationResult(time=time, signals=signals, parameters=parameters, inputs=inputs,
-                            provenance=provenance, energy_balance=energy or None, events=events, coordinate=coord,
+                            provenance=provenance, energy_balance=energy or None, events=events,
+                            descriptions=descriptions or None, coordinate=coord,
                             coordinate_unit=coord_unit or ("s" if coord == "time" else ""))

@@ -90,6 +90,9 @@ def build_signals(prep, outcome, audit: bool, hybrid=None):
         k: np.zeros(0) for k in (*mod.SOURCES, *mod.DISSIPATORS)}
     in_units = dict(zip(mod.INPUTS, mod.INPUT_UNITS))
     units = getattr(mod, "UNITS", {})
+    from .descriptions import ModelDescriptions, model_descriptions
+    model_path = getattr(prep, "model_path", None)
+    descs = model_descriptions(model_path) if model_path is not None else ModelDescriptions()
     out = []
     balance = None
     for name in prep.record:
@@ -100,9 +103,11 @@ def build_signals(prep, outcome, audit: bool, hybrid=None):
         elif name in getattr(mod, "DISCRETE", ()):
             i = len(mod.INPUTS) + mod.DISCRETE.index(name)
             out.append(Signal(name, U[i].copy(), mod.DISCRETE_UNITS[mod.DISCRETE.index(name)],
-                              "discrete variable (changed by controllers and events)", "discrete"))
+                              descs.discrete.get(name) or "discrete variable (changed by controllers and events)",
+                              "discrete"))
         elif name in mod.INPUTS:
-            out.append(Signal(name, U[mod.INPUTS.index(name)].copy(), in_units.get(name, ""), "input", "input"))
+            out.append(Signal(name, U[mod.INPUTS.index(name)].copy(), in_units.get(name, ""),
+                              descs.inputs.get(name) or "input", "input"))
         elif head == "power":
             v = np.asarray(powers[var], dtype=float)
             if var in mod.SOURCES:
@@ -114,16 +119,7 @@ def build_signals(prep, outcome, audit: bool, hybrid=None):
         elif head == "audit":
             continue  # below
         elif name in values:
-            kind = "effort" if name.endswith(".e") else "flow"
-            owner = head
-            if head in mod.BOND_NAMES:
-                desc = f"{kind} of bond '{head}'"
-            elif head in mod.SENSORS:
-                desc, kind = f"{kind} measured by sensor '{head}'", "sensor"
-            elif "." not in name:
-                desc, kind = "output of signal block", "signal"
-            else:
-                desc = f"{kind} of {mod.ELEMENT_KINDS.get(owner, '')} '{name.rsplit('.', 1)[0]}'"
+            desc, kind = describe_signal(name, mod, descs)
             out.append(Signal(name, np.asarray(values[name], float).copy(), units.get(name, ""), desc, kind))
     fired = list(getattr(hybrid, "fired", ())) if hybrid is not None else []
     jumps = reset_energies(prep, fired) if audit else np.full(len(fired), np.nan)
@@ -154,6 +150,24 @@ def build_signals(prep, outcome, audit: bool, hybrid=None):
                    "dissipated": float(dissipated[-1]), "reset": float(reset[-1]), "residual": float(residual[-1]),
                    "relative_residual": float(abs(residual[-1]) / scale)}
     return out, balance, events
+
+
+def describe_signal(name: str, mod, descs) -> tuple[str, str]:
+    """(description, bgc_kind) of a computed signal: a bond's, a sensor's or an element's
+    variable, or a signal block's output. Names may be hierarchical (`front.slip`,
+    `front.tyre.v.f`, `car.b1.e`): the owner is looked up by its whole name, never by the
+    first dot-separated part alone."""
+    from .descriptions import describe_element_variable
+    owner, _, var = name.rpartition(".")
+    what = {"e": "effort", "f": "flow"}.get(var)
+    if what and owner in mod.BOND_NAMES:
+        return f"{what} of bond '{owner}'", what
+    if what and owner in mod.SENSORS:
+        return f"{what} measured by sensor '{owner}'", "sensor"
+    found = describe_element_variable(name, mod.ELEMENT_KINDS, descs)
+    if found is not None:
+        return found  # kind effort, flow, or momentum/displacement of an eliminated storage
+    return descs.signals.get(name) or "output of signal block", "signal"
 
 
 def reset_energies(prep, fired) -> np.ndarray:

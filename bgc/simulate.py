@@ -887,8 +887,14 @@ def run_prepared(prep: Prepared, progress=None, timeout: float | None = None, in
         time=outcome.t.copy(), signals=signals,
         parameters={k: (v, units.get(k, "")) for k, v in zip(mod.PARAMETERS, prep.params)},
         inputs={s.name: s.description for s in prep.inputs}, provenance=prov, energy_balance=balance,
-        events=events)
+        events=events, descriptions=_parameter_and_input_descriptions(prep))
     return result, outcome
+
+
+def _parameter_and_input_descriptions(prep) -> dict[str, str]:
+    from .descriptions import model_descriptions
+    d = model_descriptions(prep.model_path)
+    return {**d.parameters, **{k: v for k, v in d.inputs.items() if k in prep.module.INPUTS}}
 
 
 def mark_interrupted(outcome: Outcome, when: str) -> None:

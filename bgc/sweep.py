@@ -664,7 +664,7 @@ def to_dataset(plan: SweepPlan, outs: list[RunOutput], how: str):
                                                  + (f" / {s.divide_by}" if s.divide_by else "")
                                                  + (f" (t >= {s.after:g} s)" if s.after is not None else "")})
     mod = plan.module
-    attrs = {"Conventions": "CF-1.8", "title": f"bgc sweep {plan.name}", "bgc_version": __version__,
+    attrs = {"Conventions": "bgc-sweep-1", "title": f"bgc sweep {plan.name}", "bgc_version": __version__,
              "sweep": plan.name, "sweep_file": plan.source, "design": plan.kind,
              "swept": " ".join(plan.design), "grid_axes": " ".join(plan.grid_axes),
              "model": str(getattr(mod, "MODEL", "")), "model_sha256": plan.model_sha256, "scenario_file": str(plan.scenario_path),

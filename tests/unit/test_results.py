@@ -151,7 +151,7 @@ def test_dotted_names_stored_unchanged(tmp_path):
     with h5py.File(path, "r") as f:
         assert "body.p" in f and "power.damper" in f
         assert f["body.p"].attrs["bgc_name"] == "body.p"
-        assert f["body.p"].attrs["long_name"] == "body.p"
+        assert f["body.p"].attrs["long_name"] == "momentum of the body mass"  # the description
 
 
 def test_unusual_names_are_encoded_and_restored(tmp_path):
