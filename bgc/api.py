@@ -79,6 +79,7 @@ class CheckReport:
         g, c = self.graph, self.causal
         out = {
             "file": self.file,
+            "kind": "submodel" if g is not None and g.interface else "model",
             "model": g.name if g else None,
             "valid": self.valid,
             "preference": c.preference if c else None,
@@ -255,17 +256,79 @@ def _looks_like_model(f: Path) -> bool:
     return any(line.startswith("bgc:") for line in lines) and not any(line.startswith("scenario:") for line in lines)
 
 
-def check(paths, preferred: str = "integral", strict: bool = False) -> list[CheckReport]:
+STDIN = "-"  # the path that stands for a model read from standard input
+
+
+def check_files(paths, runs: bool = True) -> list[tuple[Path, str]]:
+    """(file, kind) for every file `bgc check` looks at: kind 'model', or (with `runs`)
+    'scenario' and 'sweep'. Folders are searched recursively; a file given by name is
+    taken whatever it holds (its problems are then reported); `-` is standard input."""
+    from .check_runs import run_file_kind
+    out: list[tuple[Path, str]] = []
+    for given in paths:
+        if str(given) == STDIN:
+            out.append((Path(STDIN), "model"))
+            continue
+        p = Path(given)
+        folder = False
+        try:
+            folder = p.is_dir()
+        except (OSError, ValueError):
+            pass  # model_files below says why the name cannot be used
+        if not folder:
+            model_files([p])  # a usage error for a missing or unusable name
+            kind = run_file_kind(read_text_file(p)[0]) if runs else None
+            out.append((p, kind or "model"))
+            continue
+        for f in sorted(list(p.rglob("*.yaml")) + list(p.rglob("*.yml"))):
+            if _looks_like_model(f):
+                out.append((f, "model"))
+            elif runs:
+                kind = run_file_kind(read_text_file(f)[0])
+                if kind:
+                    out.append((f, kind))
+    return out
+
+
+def check(paths, preferred: str = "integral", strict: bool = False, runs: bool = True,
+          stdin_text: str | None = None) -> list:
+    """A report per file: CheckReport for models, RunFileReport for scenario and sweep
+    files (`runs`: checked as `bgc simulate`/`bgc sweep` would before integrating).
+    Models come first so that a scenario of a broken model is not compiled again."""
     if isinstance(paths, (str, Path)):
         paths = [paths]
     if preferred not in {"integral", "derivative"}:
         raise UsageError("preferred must be 'integral' or 'derivative'")
-    files = model_files(paths)
+    files = check_files(paths, runs)
     if not files:  # only folders without model files were given: say so rather than print nothing
         where = ", ".join(_shorter(str(p), 200) for p in paths)
-        raise UsageError(f"nothing to check: no model files (*.yaml or *.yml with a 'bgc:' line and no "
-                         f"'scenario:' line) in {where}")
-    return [check_model(p, preferred, strict=strict, tidy=False) for p in files]
+        raise UsageError(f"nothing to check: no model, scenario or sweep files (*.yaml or *.yml with a "
+                         f"'bgc:' line) in {where}")
+    reports: dict[int, object] = {}
+    valid: dict[str, bool] = {}
+    for i, (f, kind) in enumerate(files):
+        if kind == "model":
+            if str(f) == STDIN:
+                text = stdin_text if stdin_text is not None else _read_stdin()
+                r = check_model("<stdin>", preferred, text=text, strict=strict, tidy=False)
+            else:
+                r = check_model(f, preferred, strict=strict, tidy=False)
+                valid[str(f.resolve())] = r.valid
+            reports[i] = r
+    from .check_runs import check_run_file
+    for i, (f, kind) in enumerate(files):
+        if kind != "model":
+            reports[i] = check_run_file(f, kind, valid)
+    return [reports[i] for i in range(len(files))]
+
+
+def _read_stdin() -> str:
+    import sys
+    data = sys.stdin.buffer.read() if hasattr(sys.stdin, "buffer") else sys.stdin.read().encode()
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise UsageError(f"standard input is not UTF-8 text: {exc.reason} at byte {exc.start}") from None
 
 
 def compile_model(path: str | Path, text: str | None = None) -> StateEquations:

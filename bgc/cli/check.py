@@ -1,7 +1,9 @@
-"""`bgc check`: structure and causality of model files."""
+"""`bgc check`: structure and causality of model files; scenario and sweep files checked
+against their models without running them."""
 from __future__ import annotations
 
 import json
+import sys
 from enum import Enum
 from pathlib import Path
 from typing import List
@@ -24,6 +26,8 @@ def _source_text(report) -> str | None:
     """The text diagnostics point into; read again when the YAML did not even parse."""
     if report.doc is not None:
         return report.doc.text
+    if report.file == "<stdin>":
+        return None
     from ..source import read_text_file
     return read_text_file(report.file)[0]  # regular files only: never read /dev/zero for ever
 
@@ -33,8 +37,25 @@ def _in_file_order(diags):
     return sorted(diags, key=lambda d: (0, d.span.line, d.span.column) if d.span and d.span.line else (1, 0, 0))
 
 
+def _print_run_file(r) -> None:
+    """The one-line verdict on a scenario or sweep file (its diagnostics are on stderr)."""
+    if not r.valid:
+        n = len(r.errors)
+        print(f"{r.file}: {n} error{'s' if n != 1 else ''}")
+        return
+    s = r.summary
+    if r.kind == "scenario":
+        print(f"{r.file}: ok: scenario '{r.name}' of {r.model}: {len(s['states'])} states, "
+              f"t = {s['t_start']:g}..{s['t_end']:g} s ({s['points']} points), {s['recorded']} signals recorded")
+    else:
+        print(f"{r.file}: ok: sweep '{r.name}': {s['runs']} runs ({s['design']} over {', '.join(s['swept'])}), "
+              f"summaries {', '.join(s['summaries']) or 'none'}")
+
+
 def check(
-    paths: List[Path] = typer.Argument(..., help="model files or folders (searched recursively)"),
+    paths: List[Path] = typer.Argument(..., metavar="PATH...",
+                                       help="model, scenario or sweep files, folders (searched recursively), "
+                                            "or - for a model on standard input"),
     preferred: Preferred = typer.Option(Preferred.integral, "--preferred",
                                         help="preferred causality of storage elements"),
     fmt: Format = typer.Option(Format.text, "--format", help="text or json"),
@@ -43,19 +64,28 @@ def check(
                                 help="exit 1 also when bgc simulate would refuse a model (BGC501: derivative "
                                      "causality it cannot eliminate), a warning otherwise"),
 ) -> None:
-    """Check model files: structure, laws and causality (SCAP). Exit 1 on model errors, 2 when there is nothing to check."""
+    """Check model files (structure, laws, causality by SCAP, and what `bgc simulate` would
+    refuse), scenario and sweep files (against their models, without running them).
+
+    Diagnostics go to standard error, verdicts to standard output. Exit 1 on errors, 2 when
+    there is nothing to check. `--format json` prints one JSON list, one entry per file.
+    """
     from .. import api  # here, not at import: `bgc --help` does not pay for sympy
+    from ..check_runs import RunFileReport
     from .render import print_diagnostics
     reports = api.check(paths, preferred.value, strict=strict)
     for r in reports:  # report in file order, whatever the pass that found a problem
         r.diagnostics = _in_file_order(r.diagnostics)
     if fmt is Format.json:
-        docs = [r.to_json() for r in reports]
-        print(json.dumps(docs[0] if len(docs) == 1 else docs, indent=2))
+        # one shape whatever was given (one file, several, a folder): a list of file reports
+        print(json.dumps([r.to_json() for r in reports], indent=2))
     else:
         for r in reports:
-            print_diagnostics(r.diagnostics, _source_text(r), doc=r.doc)
-            if r.valid and r.causal:
+            print_diagnostics(r.diagnostics, _source_text(r), sys.stderr, doc=r.doc)
+            sys.stderr.flush()
+            if isinstance(r, RunFileReport):
+                _print_run_file(r)
+            elif r.valid and r.causal:
                 c = r.causal
                 extra = []
                 if c.derivative:

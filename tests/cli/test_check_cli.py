@@ -15,6 +15,14 @@ HEADLINE = re.compile(r"^(?P<file>.+?):(?P<line>\d+):(?P<col>\d+): (?P<sev>error
 
 
 def run(capsys, *args):
+    """(exit code, everything shown: stdout then stderr, stderr). JSON goes to stdout and
+    nothing to stderr, so `json.loads` of the second works for --format json."""
+    rc = main(["check", *map(str, args)])
+    cap = capsys.readouterr()
+    return rc, cap.out + cap.err, cap.err
+
+
+def streams(capsys, *args):
     rc = main(["check", *map(str, args)])
     cap = capsys.readouterr()
     return rc, cap.out, cap.err
@@ -55,14 +63,16 @@ def test_verbose_lists_every_bond(capsys):
 
 def test_broken_model_exits_1_with_gcc_style_lines_in_file_order(tmp_path, capsys):
     p = write(tmp_path, "broken.yaml", BROKEN)
-    rc, out, err = run(capsys, p)
+    rc, out, err = streams(capsys, p)
     assert rc == 1 and "Traceback" not in out + err
-    heads = [HEADLINE.match(line) for line in out.splitlines() if "error[" in line]
-    assert all(heads), out
+    heads = [HEADLINE.match(line) for line in err.splitlines() if "error[" in line]
+    assert all(heads), err
     found = [(int(m["line"]), int(m["col"]), m["code"]) for m in heads]
     assert found == [(8, 36, "BGC303"), (13, 15, "BGC204")]
     assert all(m["file"] == str(p) for m in heads)
-    assert out.rstrip().endswith(f"{p}: 2 errors")
+    # diagnostics on stderr (plain: not a terminal), the verdict alone on stdout
+    assert out == f"{p}: 2 errors\n"
+    assert "\x1b[" not in err
 
 
 def test_code_frame_carets_sit_under_the_offending_token(tmp_path, capsys):
@@ -88,9 +98,10 @@ def test_malformed_yaml_still_gets_a_code_frame(tmp_path, capsys):
 
 def test_json_output(tmp_path, capsys):
     p = write(tmp_path, "broken.yaml", BROKEN)
-    rc, out, _ = run(capsys, "--format", "json", p)
-    doc = json.loads(out)
-    assert rc == 1 and doc["valid"] is False
+    rc, out, err = streams(capsys, "--format", "json", p)
+    [doc] = json.loads(out)   # one file: a list of one report, like several files and a folder
+    assert err == ""
+    assert rc == 1 and doc["valid"] is False and doc["kind"] == "model"
     assert [(e["line"], e["column"], e["code"]) for e in doc["errors"]] == [(8, 36, "BGC303"), (13, 15, "BGC204")]
     assert {e["subject"] for e in doc["errors"]} == {"spring", "b3"}
     assert doc["errors"][0]["suggestion"] == "did you mean 'ks'?"
@@ -111,13 +122,16 @@ def test_a_folder_is_searched_and_scenarios_are_skipped(tmp_path, capsys):
     rc, out, _ = run(capsys, tmp_path)
     assert rc == 1
     assert "good.yaml: ok" in out and "sub_broken.yaml: 2 errors" in out
-    assert "run.yaml" not in out and "notes.yaml" not in out
+    assert "notes.yaml" not in out
+    # the scenario is checked against its model, without running it
+    assert "run.yaml: ok: scenario 's' of " in out
 
 
-def test_a_scenario_given_by_name_is_explained(tmp_path, capsys):
+def test_a_scenario_of_a_missing_model_is_an_error(tmp_path, capsys):
     p = write(tmp_path, "run.yaml", "bgc: 1\nscenario: s\nmodel: good.yaml\ntime: {end: 1}\n")
-    rc, out, _ = run(capsys, p)
-    assert rc == 1 and "scenario file" in out
+    rc, out, err = streams(capsys, p)
+    assert rc == 1 and out == f"{p}: 1 error\n"
+    assert f"{p}:3:8: error[BGC601]: model file 'good.yaml' not found" in err
 
 
 def test_missing_path_is_a_usage_error(tmp_path, capsys):
@@ -196,8 +210,8 @@ def test_composed_model_lists_instances_states_and_interface_causality(capsys):
     assert "3 states (car.body.p, front.wheel.p, car.body.q)" in out
     assert "instance front (../lib/wheel.yaml): states front.wheel.p; ports hub (bond b1: effort from inside); " \
            "axle (bond b2: flow from inside)" in out
-    rc, out, _ = run(capsys, COMPOSED, "--format", "json")
-    doc = json.loads(out)
+    rc, out, _ = streams(capsys, COMPOSED, "--format", "json")
+    [doc] = json.loads(out)
     inst = {i["path"]: i for i in doc["instances"]}
     assert set(inst) == {"car", "front", "brake", "ecu"}
     hub = inst["front"]["ports"][0]
@@ -260,8 +274,8 @@ def test_check_strict_makes_it_an_error(tmp_path, capsys):
     rc, out, err = run(capsys, "--strict", p)
     assert rc == 1 and "Traceback" not in out + err
     assert re.search(r"driven_mass\.yaml:9:\d+: error\[BGC501\]: .*mass.*derivative causality", out)
-    rc, out, _ = run(capsys, "--strict", "--format", "json", p)
-    doc = json.loads(out)
+    rc, out, _ = streams(capsys, "--strict", "--format", "json", p)
+    [doc] = json.loads(out)
     assert rc == 1 and not doc["valid"]
     assert [d["code"] for d in doc["errors"]] == ["BGC501"]
 
@@ -269,3 +283,100 @@ def test_check_strict_makes_it_an_error(tmp_path, capsys):
 def test_check_strict_accepts_derivative_causality_that_simulate_eliminates(capsys):
     rc, out, _ = run(capsys, "--strict", ROOT / "models" / "examples" / "rigid_tf.yaml")
     assert rc == 0 and "BGC501" not in out and "derivative causality: J2" in out
+
+
+def test_json_has_one_shape_for_a_file_several_files_and_a_folder(tmp_path, capsys):
+    write(tmp_path, "good.yaml", QUARTER_CAR.read_text(encoding="utf-8"))
+    write(tmp_path, "run.yaml", "bgc: 1\nscenario: s\nmodel: good.yaml\ntime: {end: 1}\nparameters: {kss: 1}\n")
+    shapes = []
+    for args in ([tmp_path / "good.yaml"], [tmp_path / "good.yaml", tmp_path / "run.yaml"], [tmp_path]):
+        rc, out, err = streams(capsys, "--format", "json", *args)
+        docs = json.loads(out)
+        assert isinstance(docs, list) and len(docs) == len(args) if args != [tmp_path] else len(docs) == 2
+        shapes.append({d["kind"]: sorted(d) for d in docs})
+    assert shapes[1] == shapes[2] and shapes[0]["model"] == shapes[1]["model"]
+    scenario = json.loads(streams(capsys, "--format", "json", tmp_path / "run.yaml")[1])[0]
+    assert scenario["kind"] == "scenario" and scenario["valid"] is False
+    assert [(e["code"], e["line"], e["suggestion"]) for e in scenario["errors"]] == [
+        ("BGC601", 5, "did you mean 'ks'?")]
+    for key in ("file", "kind", "valid", "errors", "warnings", "notes"):
+        assert key in scenario and key in shapes[0]["model"]
+
+
+def test_a_scenario_is_checked_without_running_it(tmp_path, capsys, monkeypatch):
+    import bgc.simulate as sim
+    monkeypatch.setattr(sim, "run_prepared", lambda *a, **k: pytest.fail("bgc check integrated"))
+    scenario = ROOT / "models" / "quarter_car_bump.yaml"
+    rc, out, err = streams(capsys, scenario)
+    assert rc == 0 and err == ""
+    assert out.startswith(f"{scenario}: ok: scenario 'quarter_car_bump' of ")
+    bad = write(tmp_path, "bad.yaml", (
+        f"bgc: 1\nscenario: bad\nmodel: {QUARTER_CAR}\ninputs: {{v_roadd: 1}}\n"
+        "initial: {body.pp: 0}\ntime: {end: 1, dt: 1.0e-9}\nrecord: [body.ff]\n"))
+    rc, out, err = streams(capsys, bad)
+    assert rc == 1 and out == f"{bad}: 1 error\n"   # the time grid is refused by the schema first
+    assert "time.dt = 1e-09 s over 1 s asks for" in err
+    bad.write_text(bad.read_text().replace("dt: 1.0e-9", "dt: 0.001"))
+    rc, out, err = streams(capsys, bad)
+    codes = [(m["line"], m["code"]) for m in map(HEADLINE.match, err.splitlines()) if m]
+    assert rc == 1 and codes == [("4", "BGC601"), ("5", "BGC601"), ("7", "BGC601")], err
+    assert "did you mean 'v_road'?" in err and "did you mean 'body.p'?" in err and "did you mean 'body.f'?" in err
+
+
+def test_a_scenario_of_a_broken_model_points_at_its_model_line(tmp_path, capsys):
+    write(tmp_path, "broken.yaml", BROKEN)
+    run_file = write(tmp_path, "run.yaml", "bgc: 1\nscenario: s\nmodel: broken.yaml\ntime: {end: 1}\n")
+    rc, out, err = streams(capsys, tmp_path)
+    assert rc == 1 and "Traceback" not in err
+    assert f"{run_file}:3:8: error[BGC601]: its model broken.yaml has errors (reported above)" in err
+    rc, out, err = streams(capsys, run_file)   # alone: the model's first error is named
+    assert rc == 1 and f"{run_file}:3:8: error[BGC601]: its model does not compile: BGC" in err
+    assert "and 1 more" in err
+
+
+def test_a_sweep_file_is_checked_against_its_scenario(tmp_path, capsys):
+    study = ROOT / "models" / "studies" / "abs_stopping_distance_mc.yaml"
+    rc, out, err = streams(capsys, study)
+    assert rc == 0, err
+    assert "ok: sweep 'abs_stopping_distance_mc': 24 runs (random over mu_s)" in out
+    bad = write(tmp_path, "bad.yaml", study.read_text().replace("../braking/", str(ROOT / "models" / "braking") + "/")
+                .replace("mu_s: {uniform", "mu_ss: {uniform"))
+    rc, out, err = streams(capsys, bad)
+    assert rc == 1 and "'mu_ss' is not a parameter, state or input" in err and "did you mean 'mu_s'" in err
+
+
+def test_a_model_on_standard_input(tmp_path, capsys, monkeypatch):
+    import io
+    monkeypatch.chdir(ROOT / "models" / "braking")   # relative submodel paths resolve against the cwd
+    text = (ROOT / "models" / "braking" / "abs_quarter_car_lib.yaml").read_text(encoding="utf-8")
+    monkeypatch.setattr("sys.stdin", io.TextIOWrapper(io.BytesIO(text.encode())))
+    rc, out, err = streams(capsys, "-")
+    assert rc == 0, err
+    assert out.startswith("<stdin>: ok: model 'abs_quarter_car_lib'")
+    monkeypatch.setattr("sys.stdin", io.TextIOWrapper(io.BytesIO(BROKEN.encode())))
+    rc, out, err = streams(capsys, "-")
+    assert rc == 1 and "<stdin>:8:36: error[BGC303]" in err and "    8 |   spring:" in err
+
+
+def test_diagnostics_are_coloured_on_a_terminal_only(tmp_path, monkeypatch):
+    from bgc.cli.render import print_diagnostics
+    from bgc.errors import error
+    from bgc.source import Span
+
+    import io
+
+    class Terminal(io.StringIO):
+        def isatty(self):
+            return True
+
+    d = error("BGC303", "unknown name 'kss'", Span("m.yaml", 1, 1))
+    monkeypatch.delenv("NO_COLOR", raising=False)
+    monkeypatch.delenv("FORCE_COLOR", raising=False)
+    monkeypatch.setenv("TERM", "xterm-256color")
+    tty = Terminal()
+    print_diagnostics([d], None, tty)
+    assert "\x1b[" in tty.getvalue() and "error[BGC303]" in tty.getvalue()
+    monkeypatch.setenv("NO_COLOR", "1")
+    tty = Terminal()
+    print_diagnostics([d], None, tty)
+    assert tty.getvalue() == "m.yaml:1:1: error[BGC303]: unknown name 'kss'\n"

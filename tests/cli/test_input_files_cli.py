@@ -79,6 +79,10 @@ def test_files_over_the_size_limit_are_refused_unread(tmp_path, monkeypatch):
 
 def test_check_of_a_folder_without_models_says_there_is_nothing_to_check(tmp_path, capsys):
     (tmp_path / "notes.txt").write_text("not a model\n", encoding="utf-8")
-    (tmp_path / "scenario.yaml").write_text("bgc: 1\nscenario: s\nmodel: m.yaml\n", encoding="utf-8")
+    (tmp_path / "other.yaml").write_text("just: notes\n", encoding="utf-8")
     rc, text = bgc(capsys, "check", tmp_path)
     assert rc == 2 and "nothing to check" in text and str(tmp_path) in text
+    # a scenario file is something to check (against its model, here missing)
+    (tmp_path / "scenario.yaml").write_text("bgc: 1\nscenario: s\nmodel: m.yaml\n", encoding="utf-8")
+    rc, text = bgc(capsys, "check", tmp_path)
+    assert rc == 1 and "scenario.yaml: 1 error" in text

@@ -138,7 +138,7 @@ def test_cli_prints_gcc_style_lines(path, sealed, capsys):
 def test_cli_json_lists_the_same_errors(path, sealed, capsys):
     import json
     rc = main(["check", "--format", "json", str(path)])
-    doc = json.loads(capsys.readouterr().out)
+    [doc] = json.loads(capsys.readouterr().out)
     assert rc == 1
     assert doc["valid"] is False
     got = sorted((e["line"], e["column"], e["code"]) for e in doc["errors"])

@@ -282,7 +282,7 @@ def test_quarter_car_preferred_derivative_is_structurally_controllable():
 def test_quarter_car_preferred_derivative_cli(capsys):
     from bgc.cli import main
     rc = main(["check", str(QUARTER_CAR), "--preferred", "derivative", "--format", "json"])
-    doc = json.loads(capsys.readouterr().out)
+    [doc] = json.loads(capsys.readouterr().out)
     assert rc == 0
     assert doc["structurally_controllable"] is True
     assert doc["integral_causality"] == []
