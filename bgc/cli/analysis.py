@@ -33,13 +33,13 @@ def _fmt_poly(c) -> str:
 
 
 def linearize(
-    model: Path = typer.Argument(..., help="model file"),
-    scenario: Optional[Path] = typer.Option(None, "--scenario", help="take parameters, initial state and inputs "
+    model: Path = typer.Argument(..., metavar="MODEL", help="model file"),
+    scenario: Optional[Path] = typer.Option(None, "--scenario", metavar="SCENARIO", help="take parameters, initial state and inputs "
                                             "at the start time from this scenario"),
-    at: Optional[List[str]] = typer.Option(None, "--at", help="operating point NAME=VALUE (states, inputs)"),
-    set_: Optional[List[str]] = typer.Option(None, "--set", help="parameter override NAME=VALUE"),
-    inputs: Optional[List[str]] = typer.Option(None, "--inputs", help="inputs (comma-separated; default: all)"),
-    outputs: Optional[List[str]] = typer.Option(None, "--outputs", help="outputs, model variables such as body.f "
+    at: Optional[List[str]] = typer.Option(None, "--at", metavar="NAME=VALUE", help="operating point NAME=VALUE (states, inputs)"),
+    set_: Optional[List[str]] = typer.Option(None, "--set", metavar="NAME=VALUE", help="parameter override NAME=VALUE"),
+    inputs: Optional[List[str]] = typer.Option(None, "--inputs", metavar="NAME[,NAME...]", help="inputs (comma-separated; default: all)"),
+    outputs: Optional[List[str]] = typer.Option(None, "--outputs", metavar="NAME[,NAME...]", help="outputs, model variables such as body.f "
                                                 "(comma-separated; default: the states)"),
     fmt: LinFormat = typer.Option(LinFormat.text, "--format", help="text, json or latex"),
 ) -> None:
@@ -105,20 +105,20 @@ def _latex(lm, tfs) -> str:
 
 
 def freqresp(
-    model: Path = typer.Argument(..., help="model file"),
-    scenario: Optional[Path] = typer.Option(None, "--scenario", help="operating point and parameters from this scenario"),
-    at: Optional[List[str]] = typer.Option(None, "--at", help="operating point NAME=VALUE"),
-    set_: Optional[List[str]] = typer.Option(None, "--set", help="parameter override NAME=VALUE"),
-    inputs: Optional[List[str]] = typer.Option(None, "--inputs", help="inputs (comma-separated; default: all)"),
-    outputs: Optional[List[str]] = typer.Option(None, "--outputs", help="outputs (comma-separated; default: states)"),
-    fmin: float = typer.Option(0.1, "--fmin", help="lowest frequency"),
-    fmax: float = typer.Option(100.0, "--fmax", help="highest frequency"),
-    points: int = typer.Option(400, "--points", min=2, help="number of frequencies (log-spaced)"),
+    model: Path = typer.Argument(..., metavar="MODEL", help="model file"),
+    scenario: Optional[Path] = typer.Option(None, "--scenario", metavar="SCENARIO", help="operating point and parameters from this scenario"),
+    at: Optional[List[str]] = typer.Option(None, "--at", metavar="NAME=VALUE", help="operating point NAME=VALUE"),
+    set_: Optional[List[str]] = typer.Option(None, "--set", metavar="NAME=VALUE", help="parameter override NAME=VALUE"),
+    inputs: Optional[List[str]] = typer.Option(None, "--inputs", metavar="NAME[,NAME...]", help="inputs (comma-separated; default: all)"),
+    outputs: Optional[List[str]] = typer.Option(None, "--outputs", metavar="NAME[,NAME...]", help="outputs (comma-separated; default: states)"),
+    fmin: float = typer.Option(0.1, "--fmin", metavar="FREQUENCY", help="lowest frequency"),
+    fmax: float = typer.Option(100.0, "--fmax", metavar="FREQUENCY", help="highest frequency"),
+    points: int = typer.Option(400, "--points", min=2, metavar="N", help="number of frequencies (log-spaced)"),
     unit: FreqUnit = typer.Option(FreqUnit.hz, "--unit", help="Hz or rad/s"),
-    derivative: int = typer.Option(0, "--derivative", min=0, max=4,
+    derivative: int = typer.Option(0, "--derivative", metavar="N", min=0, max=4,
                                    help="multiply by s this many times (e.g. 1: acceleration from a velocity)"),
-    output: Path = typer.Option(..., "-o", "--output", help="results file (.h5)"),
-    plot: Optional[Path] = typer.Option(None, "--plot", help="also draw a Bode plot to this file"),
+    output: Path = typer.Option(..., "-o", "--output", metavar="FILE.h5", help="results file (.h5)"),
+    plot: Optional[Path] = typer.Option(None, "--plot", metavar="FILE", help="also draw a Bode plot to this file"),
 ) -> None:
     """Magnitude and phase over a log-spaced frequency grid, written to HDF5 (frequency as the
     coordinate), optionally with a Bode plot."""

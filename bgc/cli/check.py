@@ -53,7 +53,7 @@ def _print_run_file(r) -> None:
 
 
 def check(
-    paths: List[Path] = typer.Argument(..., metavar="PATH...",
+    paths: List[Path] = typer.Argument(..., metavar="PATH",
                                        help="model, scenario or sweep files, folders (searched recursively), "
                                             "or - for a model on standard input"),
     preferred: Preferred = typer.Option(Preferred.integral, "--preferred",

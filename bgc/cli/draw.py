@@ -17,7 +17,7 @@ class DrawFormat(str, Enum):
 
 
 def draw(
-    model: Path = typer.Argument(..., help="model file"),
+    model: Path = typer.Argument(..., metavar="MODEL", help="model file"),
     output: Path = typer.Option(..., "-o", "--output", metavar="FILE",
                                 help="picture to write: .svg, .png, .pdf or .dot (Graphviz text)"),
     flat: bool = typer.Option(False, "--flat", help="draw submodel instances expanded, not as clusters"),

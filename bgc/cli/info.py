@@ -8,11 +8,17 @@ import typer
 
 
 
-def elements(as_json: bool = typer.Option(False, "--json", help="print JSON")) -> None:
+def elements(
+    fmt: str = typer.Option("text", "--format", metavar="text|json", help="text or json (a list of element kinds)"),
+    as_json: bool = typer.Option(False, "--json", help="the same as --format json"),
+) -> None:
     """List every element kind: ports, laws, admissible causality."""
     from .. import api  # here, not at import: `bgc --help` does not pay for sympy
+    from ..errors import UsageError
+    if fmt not in ("text", "json"):
+        raise UsageError(f"--format must be text or json, got '{fmt}'")
     rows = api.elements_table()
-    if as_json:
+    if as_json or fmt == "json":
         print(json.dumps(rows, indent=2, ensure_ascii=False))
         return
     for r in rows:
@@ -30,7 +36,7 @@ def elements(as_json: bool = typer.Option(False, "--json", help="print JSON")) -
 
 
 def schema(
-    out_dir: Path = typer.Option(Path("schemas"), "--out", "-o", help="folder to write into"),
+    out_dir: Path = typer.Option(Path("schemas"), "--out", "-o", metavar="FOLDER", help="folder to write into"),
     check_only: bool = typer.Option(False, "--check", help="exit 1 if the files differ, write nothing"),
 ) -> None:
     """Write the JSON Schemas of model (and scenario) files."""

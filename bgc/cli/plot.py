@@ -75,22 +75,22 @@ def _title(prov: dict) -> str:
 
 
 def plot(
-    results: Path = typer.Argument(..., help="results file written by bgc simulate (.h5)"),
+    results: Path = typer.Argument(..., metavar="RESULTS", help="results file written by bgc simulate (.h5)"),
     signals: Optional[List[str]] = typer.Argument(
-        None, help="signal names, or shell wildcards such as 'power.*' (quote them)"),
-    output: Optional[Path] = typer.Option(None, "-o", "--output",
+        None, metavar="SIGNAL", help="signal names, or shell wildcards such as 'power.*' (quote them)"),
+    output: Optional[Path] = typer.Option(None, "-o", "--output", metavar="FILE",
                                           help="figure file; the format follows the suffix (.png, .pdf, .svg)"),
     list_signals: bool = typer.Option(False, "--list", help="print the signals in the file and exit"),
-    title: Optional[str] = typer.Option(None, "--title", help="figure title (default: model / scenario)"),
-    t_min: Optional[float] = typer.Option(None, "--from", help="start of the time window, s"),
-    t_max: Optional[float] = typer.Option(None, "--to", help="end of the time window, s"),
-    width: float = typer.Option(8.0, "--width", min=1.0, help="figure width, inches"),
-    height: Optional[float] = typer.Option(None, "--height", min=1.0,
+    title: Optional[str] = typer.Option(None, "--title", metavar="TITLE", help="figure title (default: model / scenario)"),
+    t_min: Optional[float] = typer.Option(None, "--from", metavar="SECONDS", help="start of the time window, s"),
+    t_max: Optional[float] = typer.Option(None, "--to", metavar="SECONDS", help="end of the time window, s"),
+    width: float = typer.Option(8.0, "--width", min=1.0, metavar="INCHES", help="figure width, inches"),
+    height: Optional[float] = typer.Option(None, "--height", metavar="INCHES", min=1.0,
                                            help="figure height, inches (default: 2.5 per subplot)"),
-    dpi: int = typer.Option(150, "--dpi", min=10, help="resolution of raster formats"),
-    x_signal: Optional[str] = typer.Option(None, "--x", help="plot against this signal instead of time "
+    dpi: int = typer.Option(150, "--dpi", min=10, metavar="DPI", help="resolution of raster formats"),
+    x_signal: Optional[str] = typer.Option(None, "--x", metavar="SIGNAL", help="plot against this signal instead of time "
                                            "(e.g. a trajectory: --x X_pos Y_pos)"),
-    compare: Optional[List[Path]] = typer.Option(None, "--compare", help="overlay the same signals from "
+    compare: Optional[List[Path]] = typer.Option(None, "--compare", metavar="RESULTS", help="overlay the same signals from "
                                                  "another results file (repeatable)"),
 ) -> None:
     """Plot signals of a results file against time (or --x a signal): one subplot per unit."""

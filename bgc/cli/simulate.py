@@ -12,14 +12,14 @@ from ..errors import ModelError, SimulationError
 
 
 def simulate(
-    scenario: Path = typer.Argument(..., help="scenario file"),
-    set_: Optional[List[str]] = typer.Option(None, "--set", help="parameter override NAME=VALUE (repeatable)"),
-    t_end: Optional[float] = typer.Option(None, "--t-end", help="end time [s]"),
-    output: Optional[Path] = typer.Option(None, "-o", "--output", help="results file (.h5)"),
-    timeout: Optional[float] = typer.Option(None, "--timeout", help="wall-clock limit [s] for the integration; "
+    scenario: Path = typer.Argument(..., metavar="SCENARIO", help="scenario file"),
+    set_: Optional[List[str]] = typer.Option(None, "--set", metavar="NAME=VALUE", help="parameter override NAME=VALUE (repeatable)"),
+    t_end: Optional[float] = typer.Option(None, "--t-end", metavar="SECONDS", help="end time [s]"),
+    output: Optional[Path] = typer.Option(None, "-o", "--output", metavar="FILE", help="results file (.h5)"),
+    timeout: Optional[float] = typer.Option(None, "--timeout", metavar="SECONDS", help="wall-clock limit [s] for the integration; "
                                             "when it runs out the partial results are written (exit 4)"),
     quiet: bool = typer.Option(False, "--quiet", "-q", help="no progress bar, no summary"),
-    backend: str = typer.Option("python", "--backend", help="python (scipy) or c (generated C + SUNDIALS CVODE)"),
+    backend: str = typer.Option("python", "--backend", metavar="python|c", help="python (scipy) or c (generated C + SUNDIALS CVODE)"),
 ) -> None:
     """Simulate a scenario and write HDF5 results (outputs/<scenario>.h5 by default).
 
@@ -33,6 +33,9 @@ def simulate(
         raise UsageError(f"--timeout must be a positive number of seconds, got {timeout}")
     if backend not in ("python", "c"):
         raise UsageError(f"--backend must be 'python' or 'c', got '{backend}'")
+    if output is not None and str(output) == "-":
+        raise UsageError("-o -: results are HDF5, which needs a seekable file, not a pipe; "
+                         "give a file name (bgc plot, h5dump or xarray read it)")
     with interrupts.handled():
         try:
             interrupts.hook("startup")
@@ -103,41 +106,66 @@ class EqFormat(str, Enum):
 export_app = typer.Typer(help="Export generated code or equations.", no_args_is_help=True)
 
 
+STDIO = "-"  # as MODEL: read the model from standard input; as -o: write to standard output
+
+
+def _model_text(model: Path) -> tuple[Path, str | None, str]:
+    """(path the model is known by, its text when read from stdin, SHA-256 of its bytes).
+    A model on stdin is called `<stdin>`; its relative submodel paths resolve against the cwd."""
+    import hashlib
+    if str(model) != STDIO:
+        from ..codegen.cache import sha256_file
+        from ..source import file_problem
+        if file_problem(model) is None:
+            return model, None, sha256_file(model)
+        return model, None, ""  # compile_model reports the problem with the file
+    data = sys.stdin.buffer.read() if hasattr(sys.stdin, "buffer") else sys.stdin.read().encode()
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        from ..errors import UsageError
+        raise UsageError(f"standard input is not UTF-8 text: {exc.reason} at byte {exc.start}") from None
+    return Path("<stdin>"), text, hashlib.sha256(data).hexdigest()
+
+
+def _write_text(text: str, output: Optional[Path]) -> None:
+    """To `output`, or to standard output when it is None or `-` (nothing else on stdout then)."""
+    if output is None or str(output) == STDIO:
+        sys.stdout.write(text)
+        return
+    output.write_text(text, encoding="utf-8")
+    print(f"wrote {output}")
+
+
 @export_app.command("python")
 def export_python(
-    model: Path = typer.Argument(..., help="model file"),
-    output: Optional[Path] = typer.Option(None, "-o", "--output", help="file to write (default: stdout)"),
+    model: Path = typer.Argument(..., metavar="MODEL", help="model file, or - to read it from standard input"),
+    output: Optional[Path] = typer.Option(None, "-o", "--output", metavar="FILE",
+                                          help="file to write (default, or -: standard output)"),
 ) -> None:
     """Write the standalone Python module (numpy only) generated for MODEL."""
     from .. import api
-    from ..codegen.cache import sha256_file
     from ..codegen.python_module import generate_module
-    se = api.compile_model(model)
-    gm = generate_module(se, model_sha256=sha256_file(model), source_file=model.name)
-    if output:
-        output.write_text(gm.source, encoding="utf-8")
-        print(f"wrote {output}")
-    else:
-        sys.stdout.write(gm.source)
+    path, text, sha = _model_text(model)
+    se = api.compile_model(path, text=text)
+    gm = generate_module(se, model_sha256=sha, source_file=path.name)
+    _write_text(gm.source, output)
 
 
 @export_app.command("equations")
 def export_equations(
-    model: Path = typer.Argument(..., help="model file"),
+    model: Path = typer.Argument(..., metavar="MODEL", help="model file, or - to read it from standard input"),
     fmt: EqFormat = typer.Option(EqFormat.latex, "--format", help="latex, markdown or text"),
     fragment: bool = typer.Option(False, "--fragment", help="LaTeX body only, no document preamble"),
-    output: Optional[Path] = typer.Option(None, "-o", "--output", help="file to write (default: stdout)"),
+    output: Optional[Path] = typer.Option(None, "-o", "--output", metavar="FILE",
+                                          help="file to write (default, or -: standard output)"),
 ) -> None:
     """Print the states, laws, sorted causal equations and state equations of MODEL."""
     from .. import api
     from ..codegen.equations_doc import render_equations
-    se = api.compile_model(model)
-    text = render_equations(se, fmt.value, fragment=fragment)
-    if output:
-        output.write_text(text, encoding="utf-8")
-        print(f"wrote {output}")
-    else:
-        sys.stdout.write(text)
+    path, text, _ = _model_text(model)
+    se = api.compile_model(path, text=text)
+    _write_text(render_equations(se, fmt.value, fragment=fragment), output)
 
 
 from . import export_c as _export_c  # noqa: E402,F401 - registers `bgc export c` and `bgc export fmu`

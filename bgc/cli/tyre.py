@@ -16,12 +16,12 @@ class Law(str, Enum):
 
 def tyre_curves(
     law: Law = typer.Option(Law.burckhardt, "--law", help="burckhardt (Eq. 6.4) or magic-formula (Eq. 6.3)"),
-    surface: Optional[List[str]] = typer.Option(None, "--surface", "-s", help="surfaces (default: all)"),
-    speed: float = typer.Option(0.0, "--speed", help="vehicle speed for Burckhardt's C4 term [m/s]"),
-    c4: float = typer.Option(0.0, "--c4", help="Burckhardt's C4 [s/m] (0: the static curve)"),
-    points: int = typer.Option(101, "--points", min=2, max=100001),
-    csv: Optional[Path] = typer.Option(None, "--csv", help="write slip and mu columns to this CSV file"),
-    output: Optional[Path] = typer.Option(None, "-o", "--output", help="draw the curves into this image"),
+    surface: Optional[List[str]] = typer.Option(None, "--surface", "-s", metavar="SURFACE", help="surfaces (default: all)"),
+    speed: float = typer.Option(0.0, "--speed", metavar="M/S", help="vehicle speed for Burckhardt's C4 term [m/s]"),
+    c4: float = typer.Option(0.0, "--c4", metavar="S/M", help="Burckhardt's C4 [s/m] (0: the static curve)"),
+    points: int = typer.Option(101, "--points", metavar="N", min=2, max=100001),
+    csv: Optional[Path] = typer.Option(None, "--csv", metavar="FILE.csv", help="write slip and mu columns to this CSV file"),
+    output: Optional[Path] = typer.Option(None, "-o", "--output", metavar="FILE", help="draw the curves into this image"),
 ) -> None:
     """μ against slip for the tyre-road laws and their surface sets; peaks printed."""
     from .. import tyre
