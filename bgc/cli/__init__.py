@@ -75,12 +75,40 @@ def tune_gc() -> None:
     gc.set_threshold(50_000, 50, 100)
 
 
+# Commands whose -o names a file that cannot go to standard output, and why (docs/cli.md).
+# export equations/python write text to stdout with `-o -`; simulate, export c and export
+# fmu refuse it themselves.
+_NO_STDOUT = {
+    "freqresp": "results are HDF5, which needs a seekable file, not a pipe",
+    "sweep": "results are netCDF-4 (HDF5), which needs a seekable file, not a pipe",
+    "plot": "a picture's format follows the file's suffix",
+    "draw": "a picture's format follows the file's suffix",
+    "sweep-map": "a picture's format follows the file's suffix",
+    "tyre-curves": "a picture's format follows the file's suffix",
+    "schema": "the schemas are several files in a folder",
+}
+
+
+def _dash_output_problem(args: list[str]) -> str | None:
+    """The reason `-o -` cannot work for this command line, if it is given and cannot."""
+    command = next((a for a in args if not a.startswith("-")), None)
+    if command not in _NO_STDOUT:
+        return None
+    flags = {"-o", "--output", "--out"}
+    dash = any(a in flags and b == "-" for a, b in zip(args, args[1:])) or any(
+        a in ("--output=-", "--out=-") for a in args)
+    return f"-o -: {_NO_STDOUT[command]}; give a file name" if dash else None
+
+
 def main(argv=None) -> int:
     """Console entry point: maps exceptions to exit codes (1 model, 2 usage, 3 internal)."""
     tune_gc()
     args = list(argv if argv is not None else sys.argv[1:])
     debug = "--debug" in args
     try:
+        problem = _dash_output_problem(args)
+        if problem:
+            raise UsageError(problem)
         rc = app(args=args, standalone_mode=False)
         # click returns (does not raise) the code of typer.Exit without standalone mode
         return rc if isinstance(rc, int) else 0

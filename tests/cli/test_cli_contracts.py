@@ -64,6 +64,10 @@ def test_bad_model_on_stdin_is_located(capsys, monkeypatch):
     (["simulate", ROOT / "models" / "quarter_car_bump.yaml"], "HDF5, which needs a seekable file"),
     (["export", "c", QUARTER_CAR], "writes two files"),
     (["export", "fmu", QUARTER_CAR], "zip archive"),
+    (["freqresp", QUARTER_CAR, "--outputs", "body.f"], "HDF5, which needs a seekable file"),
+    (["draw", QUARTER_CAR], "format follows the file's suffix"),
+    (["plot", ROOT / "no.h5", "body.f"], "format follows the file's suffix"),
+    (["tyre-curves"], "format follows the file's suffix"),
 ])
 def test_dash_output_refused_where_a_pipe_cannot_hold_the_result(capsys, args, why):
     rc, out, err = run(capsys, *args, "-o", "-")
