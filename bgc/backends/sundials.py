@@ -359,11 +359,55 @@ def make_integrator(cm, prep):
     return integrate
 
 
-def run_prepared_c(prep, progress=None, timeout=None):
-    """run_prepared with the compiled model and CVODE; returns (SimulationResult, Outcome)."""
-    _require_sksundae()
-    cm = compiled_model(prep)
-    result, outcome = run_prepared(prep, progress, timeout, integrator=make_integrator(cm, prep))
-    result.provenance["solver"] = "CVODE (BDF, SUNDIALS via scikit-sundae)"
+INTEGRATORS = ("auto", "native", "scikit-sundae")
+_notes_shown: set = set()
+
+
+def choose_integrator(requested: str | None = None) -> tuple[str, str | None]:
+    """(integrator, why the native driver is not used or None): the native CVODE driver when
+    SUNDIALS' headers and libraries are found, else scikit-sundae. `requested` (or
+    $BGC_C_INTEGRATOR): auto, native or scikit-sundae."""
+    import os
+    from .native import NoSundials, driver_library
+    want = requested or os.environ.get("BGC_C_INTEGRATOR") or "auto"
+    if want not in INTEGRATORS:
+        raise UsageError(f"BGC_C_INTEGRATOR must be one of {', '.join(INTEGRATORS)}, got '{want}'")
+    if want == "scikit-sundae":
+        return want, "scikit-sundae was asked for"
+    try:
+        driver_library()
+        return "native", None
+    except NoSundials as exc:
+        if want == "native":
+            raise
+        return "scikit-sundae", str(exc).split("\n")[0]
+
+
+def run_prepared_c(prep, progress=None, timeout=None, integrator: str | None = None):
+    """run_prepared with the compiled model and CVODE; returns (SimulationResult, Outcome).
+
+    `integrator`: "native" (bgc's C driver: the whole run in C), "scikit-sundae" (CVODE
+    through scikit-sundae, calling the compiled functions from Python) or "auto" (native
+    when it can be built)."""
+    import sys
+    from .c_build import build_library
+    from .c_cache import load_generated_c
+    from .native import make_native_integrator
+    gc = load_generated_c(prep.model_path, prep.model_sha256)
+    library = build_library(gc)
+    which, why = choose_integrator(integrator)
+    if which == "native":
+        integrate = make_native_integrator(gc, library, prep)
+        result, outcome = run_prepared(prep, progress, timeout, integrator=integrate)
+        result.provenance["solver"] = getattr(integrate, "solver_name", "CVODE (BDF, SUNDIALS, native driver)")
+    else:
+        _require_sksundae()
+        if why and why not in _notes_shown and (integrator or "auto") == "auto":
+            _notes_shown.add(why)
+            print(f"note: --backend c runs CVODE through scikit-sundae: {why}", file=sys.stderr)
+        from .c_build import CModel
+        cm = CModel(gc, library)
+        result, outcome = run_prepared(prep, progress, timeout, integrator=make_integrator(cm, prep))
+        result.provenance["solver"] = "CVODE (BDF, SUNDIALS via scikit-sundae)"
     result.provenance["backend"] = "c"
     return result, outcome
