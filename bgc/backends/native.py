@@ -30,7 +30,7 @@ LIBS = ("-lsundials_cvode", "-lsundials_nvecserial", "-lsundials_sunlinsoldense"
 KLU_LIBS = ("-lsundials_sunlinsolklu", "-lsundials_sunmatrixsparse", "-lklu")
 # from this many unknowns on, KLU with the generated CSC pattern (below, SUNDIALS' dense LU is
 # faster); measured with `python bench/c_backend.py --sparse-threshold`, see docs/compiled.md
-SPARSE_FROM = 120
+SPARSE_FROM = 20
 LOG_ROWS = 4096                     # discrete changes held in C between two returns
 KINDS = {"constant": 0, "step": 1, "ramp": 2, "sine": 3, "pulse": 4, "table": 5, "callback": 6}
 END, ROOT, PAUSE, LOG_FULL = 0, 1, 2, 3
@@ -282,10 +282,9 @@ class NativeRun:
         """Discrete changes the controllers made in C, into the Hybrid's history and values."""
         r, h = self.r, self.hybrid
         if r.log_len and h is not None:
-            rows = self.log[:r.log_len]
-            for row in rows:
-                h.history.append((float(row[0]), tuple(float(v) for v in row[1:])))
-            h.d[:] = [float(v) for v in rows[-1, 1:]]
+            rows = self.log[:r.log_len].tolist()
+            h.history.extend((row[0], tuple(row[1:])) for row in rows)
+            h.d[:] = rows[-1][1:]
         r.log_len = 0
 
     def push_discrete(self):
