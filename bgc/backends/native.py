@@ -311,6 +311,7 @@ def make_native_integrator(gc, library, prep):
 
     def integrate(fun, jac, t0, y0, t_eval, breakpoints, method="Radau", rtol=1e-6, atol=1e-9,
                   max_step=None, first_step=None, progress=None, names=(), hybrid=None, timeout=None) -> Outcome:
+        from .. import interrupts
         Y0 = np.full((len(y0), len(t_eval)), np.nan)
         if len(y0) == 0:
             return Outcome(t_eval, Y0, "success", "no states: the outputs are algebraic")
@@ -339,6 +340,7 @@ def make_native_integrator(gc, library, prep):
             if lib.bgc_start(r, t, nr.ffi.cast("double *", nr.ffi.from_buffer(y))) != 0:
                 return finish("failed", f"CVODE could not be set up: {nr.ffi.string(r.message).decode()}", t)
             caught = _catch_sigint(lib)
+            interrupts.hook("native")
             while True:
                 if progress is not None:
                     r.t_pause = float(r.t) + span / 100

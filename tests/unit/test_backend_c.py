@@ -1,5 +1,6 @@
-"""`bgc simulate --backend c`: the generated C integrated by SUNDIALS CVODE (scikit-sundae),
-against the default backend on the same scenarios."""
+"""`bgc simulate --backend c`: the generated C integrated by SUNDIALS CVODE, by bgc's native
+driver (the whole run in C) and through scikit-sundae, against the default backend on the
+same scenarios."""
 from __future__ import annotations
 
 import math
@@ -10,7 +11,6 @@ import numpy as np
 import pytest
 
 pytest.importorskip("cffi")
-pytest.importorskip("sksundae")
 
 from bgc.cli import main as bgc_main  # noqa: E402
 from bgc.results import read_results  # noqa: E402
@@ -26,10 +26,33 @@ def _signals(result):
     return {s.name: s.values for s in result.signals}
 
 
-def _both(scenario, cache):
+def _native_available() -> str | None:
+    """None, or why the native driver cannot be built here."""
+    from bgc.backends.native import NoSundials, driver_library
+    try:
+        driver_library()
+        return None
+    except NoSundials as exc:
+        return str(exc).split("\n")[0]
+
+
+@pytest.fixture(params=["native", "scikit-sundae"])
+def integrator(request, monkeypatch):
+    """Each test runs with both integrators of the C backend (CLI runs through $BGC_C_INTEGRATOR)."""
+    if request.param == "native":
+        why = _native_available()
+        if why:
+            pytest.skip(f"native CVODE driver not built: {why}")
+    else:
+        pytest.importorskip("sksundae")
+    monkeypatch.setenv("BGC_C_INTEGRATOR", request.param)
+    return request.param
+
+
+def _both(scenario, cache, integrator="auto"):
     from bgc.backends.sundials import run_prepared_c
     ref, o1 = run_prepared(prepare(scenario))
-    got, o2 = run_prepared_c(prepare(scenario))
+    got, o2 = run_prepared_c(prepare(scenario), integrator=integrator)
     assert o1.status == o2.status == "success", (o1.message, o2.message)
     assert np.array_equal(ref.time, got.time)
     return ref, got
@@ -41,11 +64,11 @@ def cache(tmp_path, monkeypatch):
     return tmp_path / "cache"
 
 
-def test_quarter_car_bump_agrees_with_the_default_backend(cache):
+def test_quarter_car_bump_agrees_with_the_default_backend(cache, integrator):
     """Both at the scenario's rtol 1e-8 (Radau vs CVODE BDF): every state and signal to
     1e-5 of its amplitude (measured 4e-7), and the energy audit closes (relative
     residual below 1e-5; Radau reaches 2e-11, BDF 2e-7)."""
-    ref, got = _both(MODELS / "quarter_car_bump.yaml", cache)
+    ref, got = _both(MODELS / "quarter_car_bump.yaml", cache, integrator)
     a, b = _signals(ref), _signals(got)
     assert set(a) == set(b)
     for name in a:
@@ -55,16 +78,17 @@ def test_quarter_car_bump_agrees_with_the_default_backend(cache):
         assert np.max(np.abs(b[name] - a[name])) <= 1e-5 * scale, name
     assert abs(got.energy_balance["relative_residual"]) < 1e-5
     assert got.provenance["backend"] == "c" and "CVODE" in got.provenance["solver"]
+    assert ("native driver" in got.provenance["solver"]) == (integrator == "native")
     # the generated C and its library are cached by content hash
     assert len(list((cache / "c").glob("quarter_car_*.json"))) == 1
     assert len(list((cache / "c").glob("quarter_car_*.so"))) == 1
 
 
-def test_abs_stop_with_sampled_controller_and_event(cache):
+def test_abs_stop_with_sampled_controller_and_event(cache, integrator):
     """The 1 ms ABS controller (a bang-bang switch, so individual samples may decide
     differently within solver error: see tests/fmu) and the stop event: the stop time to
     1e-5 and the stopping distance to 1e-4 relative."""
-    ref, got = _both(MODELS / "braking" / "abs_quarter_car_stop.yaml", cache)
+    ref, got = _both(MODELS / "braking" / "abs_quarter_car_stop.yaml", cache, integrator)
     a, b = _signals(ref), _signals(got)
     assert b["stopped"][-1] == 1.0
     assert abs(b["t_stop"][-1] - a["t_stop"][-1]) <= 1e-5 * a["t_stop"][-1]
@@ -72,7 +96,7 @@ def test_abs_stop_with_sampled_controller_and_event(cache):
     assert np.count_nonzero(np.diff(b["tau_b"])) > 20
 
 
-def test_cli_backend_c_writes_results_and_partial_results_on_failure(tmp_path, cache, capsys):
+def test_cli_backend_c_writes_results_and_partial_results_on_failure(tmp_path, cache, capsys, integrator):
     """dq/dt = exp(q)/r blows up at t = r = 1 s: exit code 4, partial results marked
     failed, the computed part equal to -ln(1 - t) (to 1e-3, as for the default backend)."""
     (tmp_path / "m.yaml").write_text("""\
@@ -116,23 +140,28 @@ def test_unknown_backend_is_a_usage_error(capsys):
     assert rc == 2 and "--backend" in capsys.readouterr().err
 
 
-def test_sparse_linear_solver_on_a_chain_agrees_with_the_default_backend(tmp_path, cache, monkeypatch):
+def test_sparse_linear_solver_on_a_chain_agrees_with_the_default_backend(tmp_path, cache, monkeypatch, integrator):
     """35 mass-spring-damper cells (70 states; SPARSE_FROM lowered so that CVODE uses
-    SuperLU_MT with the generated CSC Jacobian), with the energy audit: states to 1e-5 of their
+    SuperLU_MT (scikit-sundae) or KLU (native) with the generated CSC Jacobian), with the energy
+    audit (its two rows in the sparse pattern): states to 1e-5 of their
     amplitude (Radau and BDF at rtol 1e-9 each; the wave that reaches the far end of the
     chain is small, so 1e-6 runs differ by 1e-4 there) and a closing energy balance."""
     import sys
     sys.path.insert(0, str(ROOT / "bench"))
     from compile_scaling import chain_model
-    from bgc.backends import sundials
+    from bgc.backends import native, sundials
     monkeypatch.setattr(sundials, "SPARSE_FROM", 60)
+    monkeypatch.setattr(native, "SPARSE_FROM", 60)
     (tmp_path / "chain.yaml").write_text(chain_model(35), encoding="utf-8")
     sc = tmp_path / "s.yaml"
     sc.write_text("bgc: 1\nscenario: chain\nmodel: chain.yaml\n"
                   "inputs:\n  force: {type: step, at: 0.5, before: 0.0, after: 10.0}\n"
                   "time: {end: 3.0, dt: 0.01}\nsolver: {method: Radau, rtol: 1.0e-9, atol: 1.0e-12}\n"
                   "record: [states, energies, powers]\n", encoding="utf-8")
-    ref, got = _both(sc, cache)
+    ref, got = _both(sc, cache, integrator)
+    if integrator == "native":
+        from bgc.backends.native import driver_library
+        assert ("KLU" in got.provenance["solver"]) == driver_library()[1]
     a, b = _signals(ref), _signals(got)
     states = [n for n in a if n.endswith(".p") or n.endswith(".q")]
     assert len(states) == 70 >= sundials.SPARSE_FROM
@@ -140,3 +169,125 @@ def test_sparse_linear_solver_on_a_chain_agrees_with_the_default_backend(tmp_pat
         scale = max(np.max(np.abs(a[name])), 1e-300)
         assert np.max(np.abs(b[name] - a[name])) <= 1e-5 * scale, name
     assert abs(got.energy_balance["relative_residual"]) < 1e-6
+
+
+SPRING = """\
+bgc: 1
+model: pushed_mass
+parameters:
+  m: {value: 2.0, unit: kg}
+  k: {value: 50.0, unit: N/m}
+  c: {value: 1.5, unit: N*s/m}
+inputs:
+  force: {unit: N}
+elements:
+  push: {type: Se, effort: force}
+  j: {type: "1"}
+  mass: {type: I, mass: m}
+  spring: {type: C, stiffness: k}
+  damper: {type: R, resistance: c}
+bonds:
+  - push -> j
+  - j -> mass
+  - j -> spring
+  - j -> damper
+"""
+
+
+def _spring_scenario(tmp_path, force: str, end: float = 4.0, name: str = "s.yaml") -> Path:
+    (tmp_path / "m.yaml").write_text(SPRING, encoding="utf-8")
+    sc = tmp_path / name
+    sc.write_text(f"bgc: 1\nscenario: pushed\nmodel: m.yaml\ninputs:\n  force: {force}\n"
+                  f"time: {{end: {end}, dt: 0.01}}\nsolver: {{method: Radau, rtol: 1.0e-9, atol: 1.0e-12}}\n"
+                  "record: [states, energies, powers, inputs]\n", encoding="utf-8")
+    return sc
+
+
+@pytest.mark.parametrize("force", [
+    "{type: step, at: 0.5, before: 1.0, after: -2.0}",
+    "{type: ramp, start: 0.2, stop: 1.7, initial: 0.5, slope: 3.0}",
+    "{type: sine, start: 0.3, offset: 0.1, amplitude: 2.0, frequency: 1.5, phase: 0.4}",
+    "{type: pulse, start: 0.25, width: 0.3, period: 0.8, base: -0.5, amplitude: 2.0}",
+    "{type: table, time: [0.0, 0.5, 1.0, 3.0], value: [0.0, 2.0, -1.0, 0.5]}",
+    "'2*sin(3*t) + t**2/10'",
+])
+def test_native_inputs_agree_with_the_default_backend(tmp_path, cache, force):
+    """Every input kind: the driver evaluates step, ramp, sine, pulse and inline tables in C
+    (equal to bgc's own signal at 500 points to 1e-13 relative: the same formulas, libm's
+    sin against Python's) and calls back into Python for expressions; the states agree with
+    the default backend to 1e-6 of their amplitude (both at rtol 1e-9: measured 1e-8)."""
+    if _native_available():
+        pytest.skip(_native_available())
+    from bgc.backends import native
+    from bgc.backends.c_build import build_library
+    from bgc.backends.c_cache import load_generated_c
+    from bgc.backends.sundials import run_prepared_c
+    sc = _spring_scenario(tmp_path, force)
+    prep = prepare(sc)
+    gc = load_generated_c(prep.model_path, prep.model_sha256)
+    nr = native.NativeRun(gc, build_library(gc), prep, None, False, 1e-6, 1e-9, None, prep.t_eval, ())
+    expression = force.startswith("'")
+    assert nr.input_kinds == [native.KINDS["callback" if expression else force.split(",")[0].split()[-1]]]
+    sig = prep.inputs[0]
+    for t in np.linspace(-0.5, 5.0, 500):
+        a, b = nr.lib.bgc_input_value(nr.r, 0, t), sig.scalar(t)
+        assert abs(a - b) <= 1e-13 * max(1.0, abs(b)), t
+    ref, _ = run_prepared(prepare(sc))
+    got, out = run_prepared_c(prepare(sc), integrator="native")
+    assert out.status == "success", out.message
+    a, b = _signals(ref), _signals(got)
+    for name in ("mass.p", "spring.q"):
+        assert np.max(np.abs(b[name] - a[name])) <= 1e-6 * np.max(np.abs(a[name])), name
+    assert abs(got.energy_balance["relative_residual"]) < 1e-6
+
+
+def test_native_timeout_keeps_the_partial_results(tmp_path, cache, capsys, integrator):
+    """--timeout: the deadline is checked inside the driver; the run ends with exit code 4
+    and results marked 'timeout'."""
+    sc = _spring_scenario(tmp_path, "1.0", end=50.0)
+    out = tmp_path / "r.h5"
+    rc = bgc_main(["simulate", str(sc), "--backend", "c", "--timeout", "1e-9", "-o", str(out)])
+    err = capsys.readouterr().err
+    assert rc == 4, err
+    assert "timeout" in err
+    prov = read_results(out).provenance
+    assert prov["status"] == "timeout" and prov["success"] is False
+
+
+def test_native_sigint_inside_the_driver_interrupts_the_run(tmp_path, cache):
+    """SIGINT while the driver has it (the test hook sends it to the process once the driver
+    is set up): the driver stops at its next step, the run is marked interrupted (exit 130).
+    In a child process, as a user's Ctrl-C would be."""
+    import os
+    import subprocess
+    import sys
+    if _native_available():
+        pytest.skip(_native_available())
+    sc = _spring_scenario(tmp_path, "1.0", end=50.0)
+    out = tmp_path / "r.h5"
+    env = dict(os.environ, BGC_C_INTEGRATOR="native", BGC_TEST_HOOK="native:interrupt",
+               BGC_CACHE_DIR=str(cache), PYTHONPATH=str(ROOT))
+    r = subprocess.run([sys.executable, "-m", "bgc", "simulate", str(sc), "--backend", "c", "-o", str(out)],
+                       capture_output=True, text=True, env=env, timeout=300)
+    assert r.returncode == 130, r.stderr
+    assert "interrupted" in r.stderr
+    prov = read_results(out).provenance
+    assert prov["status"] == "interrupted" and prov["success"] is False
+
+
+def test_native_progress_reports_do_not_change_the_result(tmp_path, cache):
+    """With a progress callback the driver returns to Python every 1 % of the span (and
+    continues CVODE where it was, no restart): the same points, to rounding."""
+    if _native_available():
+        pytest.skip(_native_available())
+    from bgc.backends.sundials import run_prepared_c
+    sc = _spring_scenario(tmp_path, "{type: step, at: 0.5, before: 1.0, after: -2.0}")
+    seen = []
+    quiet, o1 = run_prepared_c(prepare(sc), integrator="native")
+    shown, o2 = run_prepared_c(prepare(sc), progress=seen.append, integrator="native")
+    assert o1.status == o2.status == "success"
+    assert len(seen) >= 50 and seen == sorted(seen) and seen[-1] == pytest.approx(4.0)
+    assert o2.solvers == o1.solvers
+    a, b = _signals(quiet), _signals(shown)
+    for name in ("mass.p", "spring.q"):
+        np.testing.assert_allclose(b[name], a[name], rtol=0, atol=1e-12 * np.max(np.abs(a[name])))
