@@ -46,23 +46,30 @@ def _declarations() -> str:
                      if not line.lstrip().startswith("#"))
 
 
-@lru_cache(maxsize=None)
 def driver_library(cc: str | None = None) -> tuple[Path, bool]:
     """(path of the compiled driver, whether it has KLU), built once per content hash.
 
     Raises NoSundials when it cannot be built against SUNDIALS (headers or libraries missing)."""
-    from .c_build import c_cache_dir, compile_shared, compiler_identity, find_compiler
-    cc = find_compiler(cc)
+    from .c_build import c_cache_dir, find_compiler
+    return _driver_library(find_compiler(cc), str(c_cache_dir()), LIBS)
+
+
+@lru_cache(maxsize=None)
+def _driver_library(cc: str, cache: str, libraries: tuple) -> tuple[Path, bool]:
+    from .c_build import compile_shared, compiler_identity
     text = SOURCE.read_text(encoding="utf-8")
     head = HEADER.read_text(encoding="utf-8")
-    errors = []
+    builds = []
     for klu in (True, False):
         flags = ("-DBGC_WITH_KLU",) * klu + SUNDIALS_INCLUDE
-        libs = LIBS + KLU_LIBS * klu + ("-lm",)
+        libs = libraries + KLU_LIBS * klu + ("-lm",)
         key = hashlib.sha256("\0".join([text, head, compiler_identity(cc), *flags, *libs]).encode()).hexdigest()[:20]
-        target = c_cache_dir() / f"bgc_cvode_{key}.so"
+        builds.append((Path(cache) / f"bgc_cvode_{key}.so", klu, flags, libs))
+    for target, klu, _, _ in builds:   # a build from an earlier run (with KLU if there is one)
         if target.exists():
             return target, klu
+    errors = []
+    for target, klu, flags, libs in builds:   # KLU needs SuiteSparse's headers (libsuitesparse-dev)
         try:
             compile_shared({"cvode_driver.c": text, "cvode_driver.h": head}, target, cc, flags, libs)
             return target, klu

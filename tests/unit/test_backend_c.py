@@ -58,10 +58,24 @@ def _both(scenario, cache, integrator="auto"):
     return ref, got
 
 
+@pytest.fixture(scope="session")
+def driver_builds(tmp_path_factory):
+    """Where the native driver, once built, is kept across the tests' fresh caches."""
+    return tmp_path_factory.mktemp("driver")
+
+
 @pytest.fixture
-def cache(tmp_path, monkeypatch):
+def cache(tmp_path, monkeypatch, driver_builds):
+    """A fresh bgc cache per test (the model's C and library are built in it), with the
+    native driver built once per session copied in."""
     monkeypatch.setenv("BGC_CACHE_DIR", str(tmp_path / "cache"))
-    return tmp_path / "cache"
+    (tmp_path / "cache" / "c").mkdir(parents=True)
+    for so in driver_builds.glob("bgc_cvode_*.so"):
+        shutil.copy(so, tmp_path / "cache" / "c" / so.name)
+    yield tmp_path / "cache"
+    for so in (tmp_path / "cache" / "c").glob("bgc_cvode_*.so"):
+        if not (driver_builds / so.name).exists():
+            shutil.copy(so, driver_builds / so.name)
 
 
 def test_quarter_car_bump_agrees_with_the_default_backend(cache, integrator):
@@ -291,3 +305,20 @@ def test_native_progress_reports_do_not_change_the_result(tmp_path, cache):
     a, b = _signals(quiet), _signals(shown)
     for name in ("mass.p", "spring.q"):
         np.testing.assert_allclose(b[name], a[name], rtol=0, atol=1e-12 * np.max(np.abs(a[name])))
+
+
+def test_without_sundials_the_c_backend_falls_back_to_scikit_sundae(tmp_path, cache, capsys, monkeypatch):
+    """SUNDIALS' libraries missing (here: a library name no system has): the driver cannot be
+    built; `auto` says so once on stderr and runs CVODE through scikit-sundae, `native` refuses
+    with a usage error naming libsundials-dev."""
+    pytest.importorskip("sksundae")
+    from bgc.backends import native
+    from bgc.backends.sundials import run_prepared_c
+    from bgc.errors import UsageError
+    monkeypatch.setattr(native, "LIBS", ("-lbgc_no_such_sundials",))
+    sc = _spring_scenario(tmp_path, "1.0", end=1.0)
+    got, out = run_prepared_c(prepare(sc), integrator="auto")
+    assert out.status == "success" and "scikit-sundae" in got.provenance["solver"]
+    assert "libsundials-dev" in capsys.readouterr().err
+    with pytest.raises(UsageError, match="libsundials-dev"):
+        run_prepared_c(prepare(sc), integrator="native")
