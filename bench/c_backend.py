@@ -1,23 +1,30 @@
 """Speed of `bgc simulate --backend c` (generated C + SUNDIALS CVODE) against the default
 backend (generated Python + scipy Radau), and against hand-written C + CVODE.
 
-Cases: the quarter car of models/quarter_car_bump.yaml over 10 s, a chain of 100
-mass-spring-damper cells (bench/compile_scaling.py's chain, 200 states) pushed by a
-force step over 10 s, and the four-wheel ABS stop with its 1 ms controllers (the
-real-time factor: simulated time / CPU time). Both backends run the same prepared scenario through
-bgc.simulate.run_prepared (inputs, recording, energy audit off unless the scenario
-records it); the first run of the C backend builds and caches the library and is not
-timed. CPU time (time.process_time, the machine is shared), median of --repeat runs,
-interleaved. The hand-written baseline (bench/handwritten_cvode.c) is built only when
-the SUNDIALS headers and libraries are installed (libsundials-dev); otherwise it is
-skipped with a message.
+Both C integrators are timed: the native driver (bgc/backends/cvode_driver.c: the whole run
+in C) and scikit-sundae (CVODE calling the compiled functions through Python). Cases: the
+quarter car of models/quarter_car_bump.yaml over 10 s, a chain of 100 mass-spring-damper
+cells (bench/compile_scaling.py's chain, 200 states) pushed by a force step over 10 s, the
+four-wheel ABS stop with its 1 ms controllers, and with --v8 the V8 start-up
+(models/engine/v8_start.yaml, 2 s; the default backend is not run for it: a minute).
+Every backend runs the same prepared scenario through bgc.simulate.run_prepared (inputs,
+recording, energy audit as the scenario asks); the first run of each C path builds and
+caches its libraries and is not timed. CPU time (time.process_time, the machine is shared),
+median of --repeat runs, interleaved. "driver" is the CPU time inside the native driver
+alone (bgc_advance: integration, output grid, controllers), the rest of a native run is
+preparing the scenario, scheduling the samples and building the recorded signals in Python.
 
-Usage: python bench/c_backend.py [--repeat 5]
+The hand-written baselines (bench/handwritten_cvode.c: the quarter car, dense LU;
+bench/handwritten_chain_cvode.c: the chain, KLU; both with analytic Jacobians and every
+state stored at every output point) are built only when the SUNDIALS headers and libraries
+are installed (libsundials-dev, libsuitesparse-dev for KLU); otherwise they are skipped with
+a message. Each prints its own CPU time (clock(), excluding process start-up).
+
+Usage: python bench/c_backend.py [--repeat 5] [--v8] [--sparse-threshold]
 """
 from __future__ import annotations
 
 import argparse
-import ctypes
 import shutil
 import statistics
 import subprocess
@@ -30,6 +37,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "bench"))
 
+from bgc.backends import native  # noqa: E402
 from bgc.backends.sundials import run_prepared_c  # noqa: E402
 from bgc.simulate import prepare, run_prepared  # noqa: E402
 from compile_scaling import chain_model  # noqa: E402
@@ -51,56 +59,93 @@ def cpu(fn) -> float:
     return time.process_time() - t0
 
 
-def handwritten(repeat: int):
-    """CPU seconds of the hand-written quarter car + CVODE for the same 10 s bump, or None."""
+HANDWRITTEN = {
+    "quarter car": ("handwritten_cvode.c", ("-lsundials_sunlinsoldense", "-lsundials_sunmatrixdense"), ()),
+    "chain": ("handwritten_chain_cvode.c", ("-lsundials_sunlinsolklu", "-lsundials_sunmatrixsparse", "-lklu"),
+              ("100",)),
+}
+
+
+def handwritten(which: str, repeat: int):
+    """Median CPU seconds of a hand-written C + CVODE baseline, or None (skipped, with a message)."""
+    source, libs, args = HANDWRITTEN[which]
     cc = shutil.which("cc") or shutil.which("gcc")
     if not cc or not Path("/usr/include/cvode/cvode.h").exists():
-        print("hand-written C + CVODE: skipped (no SUNDIALS headers: apt-get install libsundials-dev)")
+        print(f"hand-written {which} + CVODE: skipped (no SUNDIALS headers: apt-get install libsundials-dev)")
         return None
     with tempfile.TemporaryDirectory() as d:
-        exe = Path(d) / "qc"
-        r = subprocess.run([cc, "-O2", str(ROOT / "bench" / "handwritten_cvode.c"), "-o", str(exe),
-                            "-lsundials_cvode", "-lsundials_nvecserial", "-lsundials_sunlinsoldense",
-                            "-lsundials_sunmatrixdense", "-lm"], capture_output=True, text=True)
+        exe = Path(d) / "baseline"
+        r = subprocess.run([cc, "-O2", "-I/usr/include/suitesparse", str(ROOT / "bench" / source), "-o", str(exe),
+                            "-lsundials_cvode", "-lsundials_nvecserial", *libs, "-lm"], capture_output=True, text=True)
         if r.returncode != 0:
-            print("hand-written C + CVODE: skipped (build failed)\n" + r.stderr[-2000:])
+            print(f"hand-written {which} + CVODE: skipped (build failed)\n" + r.stderr[-2000:])
             return None
         times = []
         for _ in range(repeat):
-            out = subprocess.run([str(exe)], capture_output=True, text=True, check=True).stdout
+            out = subprocess.run([str(exe), *args], capture_output=True, text=True, check=True).stdout
             times.append(float(out.split()[0]))   # the program prints its own CPU time (clock())
         return statistics.median(times)
+
+
+def sparse_threshold(repeat: int) -> None:
+    """The native driver's dense LU against KLU on chains of growing size (CPU, whole runs)."""
+    print(f"{'states':>6} {'dense LU':>9} {'KLU':>9} {'dense/KLU':>9}   (CPU s, median of {repeat})")
+    with tempfile.TemporaryDirectory() as d:
+        for cells in (2, 5, 10, 20, 50, 100):
+            sc = chain_scenario(Path(d), cells)
+            run_prepared_c(prepare(sc), integrator="native")
+            times = {}
+            for label, thr in (("dense", 10 ** 9), ("klu", 1)):
+                native.SPARSE_FROM = thr
+                times[label] = statistics.median(cpu(lambda: run_prepared_c(prepare(sc), integrator="native"))
+                                                 for _ in range(repeat))
+            print(f"{2 * cells:>6} {times['dense']:>9.4f} {times['klu']:>9.4f} {times['dense'] / times['klu']:>9.2f}")
 
 
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--repeat", type=int, default=5)
+    ap.add_argument("--v8", action="store_true", help="also the V8 start-up (C paths only)")
+    ap.add_argument("--sparse-threshold", action="store_true", help="dense LU against KLU on chains, then stop")
     args = ap.parse_args()
+    if args.sparse_threshold:
+        sparse_threshold(args.repeat)
+        return
     with tempfile.TemporaryDirectory() as d:
-        cases = [("quarter car, 10 s bump", ROOT / "models" / "quarter_car_bump.yaml", 10.0),
-                 ("100-cell chain, 10 s step", chain_scenario(Path(d)), None),
-                 ("four-wheel ABS stop, 1 ms", ROOT / "models" / "braking" / "abs_four_wheel_stop.yaml", None)]
+        cases = [("quarter car, 10 s bump", ROOT / "models" / "quarter_car_bump.yaml", 10.0, True),
+                 ("100-cell chain, 10 s step", chain_scenario(Path(d)), None, True),
+                 ("four-wheel ABS stop, 1 ms", ROOT / "models" / "braking" / "abs_four_wheel_stop.yaml", None, True)]
+        if args.v8:
+            cases.append(("V8 start-up, 2 s", ROOT / "models" / "engine" / "v8_start.yaml", None, False))
         rows = []
-        for label, sc, t_end in cases:
+        for label, sc, t_end, with_python in cases:
             prep = prepare(sc, t_end=t_end)
             n = len(prep.module.STATES)
-            _, out = run_prepared_c(prepare(sc, t_end=t_end))    # builds and caches the library
-            assert out.status == "success", out.message
-            py, c = [], []
+            for which in ("native", "scikit-sundae"):     # builds and caches the libraries
+                _, out = run_prepared_c(prepare(sc, t_end=t_end), integrator=which)
+                assert out.status == "success", out.message
+            py, cn, cs, drv = [], [], [], []
             for _ in range(args.repeat):
-                py.append(cpu(lambda: run_prepared(prepare(sc, t_end=t_end))))
-                c.append(cpu(lambda: run_prepared_c(prepare(sc, t_end=t_end))))
+                if with_python:
+                    py.append(cpu(lambda: run_prepared(prepare(sc, t_end=t_end))))
+                cs.append(cpu(lambda: run_prepared_c(prepare(sc, t_end=t_end), integrator="scikit-sundae")))
+                cn.append(cpu(lambda: run_prepared_c(prepare(sc, t_end=t_end), integrator="native")))
+                drv.append(native.LAST_RUN["driver_cpu"])
             span = float(prep.t_eval[-1] - prep.t_eval[0])
-            rows.append((label, n, statistics.median(py), statistics.median(c), span))
-        hw = handwritten(args.repeat)
-    print(f"{'case':<28} {'states':>6} {'python+Radau':>13} {'C+CVODE':>9} {'speed-up':>9} {'C real time':>12}"
-          f"   (CPU s, median of {args.repeat})")
-    for label, n, py, c, span in rows:
-        print(f"{label:<28} {n:>6} {py:>13.4f} {c:>9.4f} {py / c:>8.1f}x {span / c:>11.0f}x")
-    if hw is not None:
-        c_qc = rows[0][3]
-        print(f"hand-written C + CVODE, quarter car: {hw:.4f} s; bgc --backend c / hand-written = {c_qc / hw:.1f}x "
-              "(includes preparing the scenario and recording every signal)")
+            med = statistics.median
+            rows.append((label, n, med(py) if py else None, med(cs), med(cn), med(drv), span))
+        hw = {"quarter car": handwritten("quarter car", args.repeat), "chain": handwritten("chain", args.repeat)}
+    print(f"{'case':<27} {'states':>6} {'python+Radau':>12} {'sksundae':>9} {'native':>8} {'driver':>8} "
+          f"{'speed-up':>8} {'real time':>9} {'driver rt':>9}   (CPU s, median of {args.repeat})")
+    for label, n, py, cs, cn, drv, span in rows:
+        pys = f"{py:>12.4f}" if py is not None else f"{'-':>12}"
+        up = f"{py / cn:>7.1f}x" if py is not None else f"{'-':>8}"
+        print(f"{label:<27} {n:>6} {pys} {cs:>9.4f} {cn:>8.4f} {drv:>8.4f} {up} {span / cn:>8.0f}x {span / drv:>8.0f}x")
+    for key, row in (("quarter car", rows[0]), ("chain", rows[1])):
+        if hw[key] is not None:
+            print(f"hand-written {key} + CVODE: {hw[key]:.4f} s; native / hand-written = {row[4] / hw[key]:.2f}x "
+                  f"(whole run: preparing, integrating, recording every signal), driver alone {row[5] / hw[key]:.2f}x; "
+                  f"scikit-sundae / hand-written = {row[3] / hw[key]:.1f}x")
 
 
 if __name__ == "__main__":

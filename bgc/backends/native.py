@@ -31,6 +31,9 @@ KLU_LIBS = ("-lsundials_sunlinsolklu", "-lsundials_sunmatrixsparse", "-lklu")
 # from this many unknowns on, KLU with the generated CSC pattern (below, SUNDIALS' dense LU is
 # faster); measured with `python bench/c_backend.py --sparse-threshold`, see docs/compiled.md
 SPARSE_FROM = 20
+# the last run's own figures, for benchmarks: CPU seconds inside the driver (bgc_advance),
+# steps, restarts
+LAST_RUN: dict = {}
 LOG_ROWS = 4096                     # discrete changes held in C between two returns
 KINDS = {"constant": 0, "step": 1, "ramp": 2, "sine": 3, "pulse": 4, "table": 5, "callback": 6}
 END, ROOT, PAUSE, LOG_FULL = 0, 1, 2, 3
@@ -50,8 +53,16 @@ def driver_library(cc: str | None = None) -> tuple[Path, bool]:
     """(path of the compiled driver, whether it has KLU), built once per content hash.
 
     Raises NoSundials when it cannot be built against SUNDIALS (headers or libraries missing)."""
+    import os
     from .c_build import c_cache_dir, find_compiler
-    return _driver_library(find_compiler(cc), str(c_cache_dir()), LIBS)
+    where = (cc, os.environ.get("CC"), os.environ.get("PATH"), str(c_cache_dir()), LIBS)
+    hit = _found.get(where)
+    if hit is None or not hit[0].exists():
+        hit = _found[where] = _driver_library(find_compiler(cc), where[3], LIBS)
+    return hit
+
+
+_found: dict = {}   # (compiler choice, $CC, $PATH, cache folder, libraries) -> driver_library()
 
 
 @lru_cache(maxsize=None)
@@ -348,10 +359,15 @@ def make_native_integrator(gc, library, prep):
                 return finish("failed", f"CVODE could not be set up: {nr.ffi.string(r.message).decode()}", t)
             caught = _catch_sigint(lib)
             interrupts.hook("native")
+            LAST_RUN.clear()
+            driver_cpu = 0.0
             while True:
                 if progress is not None:
                     r.t_pause = float(r.t) + span / 100
+                c0 = _time.process_time()
                 code = lib.bgc_advance(r)
+                driver_cpu += _time.process_time() - c0
+                LAST_RUN.update(driver_cpu=driver_cpu, steps=int(r.nsteps), restarts=int(r.nrestarts))
                 nr.drain_log()
                 t = float(r.t)
                 if code == END:

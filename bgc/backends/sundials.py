@@ -359,6 +359,25 @@ def make_integrator(cm, prep):
     return integrate
 
 
+_compiled_memo: dict = {}
+
+
+def _compiled(prep):
+    """(GeneratedC, library path) of a prepared scenario's model; remembered per process while
+    the library exists (a 1 ms controller run is over in tens of milliseconds: looking up the
+    cache entry, hashing and searching PATH for the compiler again would be a tenth of it)."""
+    import os
+    from .c_build import build_library, c_cache_dir
+    from .c_cache import load_generated_c
+    key = (str(prep.model_path), prep.model_sha256, str(c_cache_dir()), os.environ.get("CC"), os.environ.get("PATH"))
+    hit = _compiled_memo.get(key)
+    if hit is not None and hit[1].exists():
+        return hit
+    gc = load_generated_c(prep.model_path, prep.model_sha256)
+    hit = _compiled_memo[key] = (gc, build_library(gc))
+    return hit
+
+
 INTEGRATORS = ("auto", "native", "scikit-sundae")
 _notes_shown: set = set()
 
@@ -390,11 +409,8 @@ def run_prepared_c(prep, progress=None, timeout=None, integrator: str | None = N
     through scikit-sundae, calling the compiled functions from Python) or "auto" (native
     when it can be built)."""
     import sys
-    from .c_build import build_library
-    from .c_cache import load_generated_c
     from .native import make_native_integrator
-    gc = load_generated_c(prep.model_path, prep.model_sha256)
-    library = build_library(gc)
+    gc, library = _compiled(prep)
     which, why = choose_integrator(integrator)
     if which == "native":
         integrate = make_native_integrator(gc, library, prep)
