@@ -5,7 +5,11 @@
    from CVODE's interpolant (CVodeGetDky: exact to the method's own dense output, no extra
    steps), restarts (CVodeReInit) at input breakpoints and at controller samples that change
    a discrete value, controllers run in C at their samples, root finding on the event
-   guards. It returns to Python on the first root (Python fires the event), at the end, on
+   guards. Samples are handled as bgc's own loop does (bgc/simulate.py): while they change
+   nothing, steps pass over them and the controllers read the state at the sample from the
+   interpolant; a sample that changes a discrete value is a discontinuity, so the run goes
+   back to it (the rest of the step is discarded), restarts there and, until a sample
+   changes nothing again, ends every step on the next sample. It returns to Python on the first root (Python fires the event), at the end, on
    a failure, a timeout, an interrupt (SIGINT caught while bgc_catch_sigint is on), when the
    log of discrete changes is full, or after t_pause (progress). */
 #define _POSIX_C_SOURCE 200809L
@@ -212,10 +216,12 @@ int bgc_start(bgc_run *r, double t0, const double *y0)
     r->ctx = ctx;
     r->yv = N_VNew_Serial(m, ctx);
     r->ov = N_VMake_Serial(m, r->y, ctx);   /* a view: fill_outputs points it at Y's columns */
+    r->ys = malloc(sizeof(double) * (size_t)m);
+    r->sv = r->ys ? N_VMake_Serial(m, r->ys, ctx) : NULL;   /* the state at a sample inside a step */
     r->jv = malloc(sizeof(double) * (size_t)(r->jac_nnz > 0 ? r->jac_nnz : 1));
     r->aj = malloc(sizeof(double) * (size_t)(2 * r->n > 0 ? 2 * r->n : 1));
     r->mem = CVodeCreate(CV_BDF, ctx);
-    if (!r->yv || !r->ov || !r->jv || !r->aj || !r->mem) { say(r, "out of memory"); return BGC_SETUP_FAIL; }
+    if (!r->yv || !r->ov || !r->sv || !r->jv || !r->aj || !r->mem) { say(r, "out of memory"); return BGC_SETUP_FAIL; }
     memcpy(N_VGetArrayPointer(r->yv), y0, sizeof(double) * (size_t)m);
     N_Vector atol = N_VNew_Serial(m, ctx);
     memcpy(N_VGetArrayPointer(atol), r->atol, sizeof(double) * (size_t)m);
@@ -276,11 +282,13 @@ void bgc_free(bgc_run *r)
     if (r->A) SUNMatDestroy(r->A);
     if (r->yv) N_VDestroy(r->yv);
     if (r->ov) N_VDestroy(r->ov);
+    if (r->sv) N_VDestroy(r->sv);
     if (r->ctx) { SUNContext ctx = r->ctx; SUNContext_Free(&ctx); }
     free(r->jv);
     free(r->aj);
-    r->mem = r->LS = r->A = r->yv = r->ov = r->ctx = NULL;
-    r->jv = r->aj = NULL;
+    free(r->ys);
+    r->mem = r->LS = r->A = r->yv = r->ov = r->sv = r->ctx = NULL;
+    r->jv = r->aj = r->ys = NULL;
     r->solver_ready = 0;
 }
 
@@ -288,13 +296,13 @@ void bgc_free(bgc_run *r)
 static double tiny_at(double t) { return 1e-12 * (fabs(t) > 1.0 ? fabs(t) : 1.0); }
 
 /* output points up to t (the point just reached, y), from CVODE's interpolant */
-static int fill_outputs(bgc_run *r, double t, N_Vector y)
+static int fill_outputs(bgc_run *r, double t, const double *y)
 {
     double tiny = tiny_at(t);
     while (r->k < r->n_out && r->t_out[r->k] <= t + tiny) {
         double *col = r->Y + (size_t)r->k * (size_t)r->m;
         if (fabs(r->t_out[r->k] - t) <= tiny) {
-            memcpy(col, N_VGetArrayPointer(y), sizeof(double) * (size_t)r->m);
+            memcpy(col, y, sizeof(double) * (size_t)r->m);
         } else {
             int flag;
             N_VSetArrayPointer(col, (N_Vector)r->ov);
@@ -366,6 +374,7 @@ int bgc_advance(bgc_run *r)
                 return BGC_CTRL_FAIL;
             }
             discontinuity |= c;
+            r->tracking = c;
             r->is++;
         }
         while (r->ib < r->n_bp && r->bp[r->ib] <= t + tiny) {
@@ -383,12 +392,13 @@ int bgc_advance(bgc_run *r)
         }
         double t_stop = t_end;
         if (r->ib < r->n_bp && r->bp[r->ib] < t_stop) t_stop = r->bp[r->ib];
-        if (r->is < r->n_samp && r->samp[r->is] < t_stop) t_stop = r->samp[r->is];
+        if (r->tracking && r->is < r->n_samp && r->samp[r->is] < t_stop) t_stop = r->samp[r->is];
         CVodeSetStopTime(r->mem, t_stop);
         for (;;) {
             double tret;
             int flag;
             if (sigint_seen) { r->t = t; return BGC_INTERRUPT; }
+            if (r->log_len >= r->log_cap) { r->t = t; return BGC_LOG_FULL; }
             flag = CVode(r->mem, t_stop, yv, &tret, CV_ONE_STEP);
             r->nsteps++;
             if (flag < 0) {
@@ -408,7 +418,37 @@ int bgc_advance(bgc_run *r)
                 memcpy(r->y, N_VGetArrayPointer(yv), sizeof(double) * (size_t)r->m);
                 return BGC_NONFINITE;
             }
-            if (fill_outputs(r, t, yv)) { say(r, "CVodeGetDky failed at t = %.9g", t); return BGC_FAIL; }
+            /* samples inside the step (before its end, and before a root it found) */
+            int back = 0;
+            while (r->is < r->n_samp && r->samp[r->is] < t - tiny_at(t)) {
+                double ts = r->samp[r->is];
+                int c;
+                if (CVodeGetDky(r->mem, ts, 0, (N_Vector)r->sv)) {
+                    say(r, "CVodeGetDky failed at t = %.9g", ts);
+                    return BGC_FAIL;
+                }
+                c = run_sample(r, r->is, ts, r->ys);
+                if (c < 0) {
+                    r->t_fail = r->t = ts;
+                    memcpy(r->y, r->ys, sizeof(double) * (size_t)r->m);
+                    say(r, c == -1 ? "ArithmeticError: a nonlinear algebraic loop did not converge"
+                                   : "ValueError: a controller produced a value that is not finite");
+                    return BGC_CTRL_FAIL;
+                }
+                r->is++;
+                if (c) {   /* a discontinuity at ts: what the step computed after it is void */
+                    if (fill_outputs(r, ts, r->ys)) { say(r, "CVodeGetDky failed before t = %.9g", ts); return BGC_FAIL; }
+                    memcpy(N_VGetArrayPointer(yv), r->ys, sizeof(double) * (size_t)r->m);
+                    if (CVodeReInit(r->mem, ts, yv)) return BGC_FAIL;
+                    r->nrestarts++;
+                    r->tracking = 1;
+                    t = ts;
+                    back = 1;
+                    break;
+                }
+            }
+            if (back) break;
+            if (fill_outputs(r, t, N_VGetArrayPointer(yv))) { say(r, "CVodeGetDky failed at t = %.9g", t); return BGC_FAIL; }
             if (flag == CV_ROOT_RETURN) {
                 r->t = t;
                 memcpy(r->y, N_VGetArrayPointer(yv), sizeof(double) * (size_t)r->m);

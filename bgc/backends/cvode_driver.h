@@ -58,10 +58,13 @@ typedef struct bgc_run {
     long long nfev, njev, nsteps, nrestarts;
     double t_fail;
     char message[512];
+    /* 1 while samples change discrete values: every step then ends on the next sample;
+       0 while they do not: steps pass over samples (the caller sets it after t0's sample) */
+    int tracking;
     /* internals */
     int ib, is, model_failed, solver_ready;
-    void *mem, *ctx, *yv, *A, *LS, *ov;
-    double *jv, *aj;
+    void *mem, *ctx, *yv, *A, *LS, *ov, *sv;
+    double *jv, *aj, *ys;
 } bgc_run;
 
 /* statuses of bgc_advance */

@@ -336,9 +336,10 @@ def make_native_integrator(gc, library, prep):
         audit = len(y0) == n_states + 2
         y = np.asarray(y0, dtype=float).copy()
         t = float(t0)
-        if hybrid:
-            hybrid.sample(t, y)   # the samples at the start, as bgc's loop takes them
+        # the samples at the start, as bgc's loop takes them
+        changed = bool(hybrid.sample(t, y)) if hybrid else False
         nr = NativeRun(gc, library, prep, hybrid, audit, rtol, atol, max_step, t_eval, breakpoints)
+        nr.r.tracking = int(changed)
         r, lib = nr.r, nr.lib
         integrate.solver_name = nr.solver_name
         out = Outcome(t_eval, Y0, "success", "the solver reached the end time")

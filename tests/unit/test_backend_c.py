@@ -3,6 +3,7 @@ driver (the whole run in C) and through scikit-sundae, against the default backe
 same scenarios."""
 from __future__ import annotations
 
+import importlib.util
 import math
 import shutil
 from pathlib import Path
@@ -322,3 +323,65 @@ def test_without_sundials_the_c_backend_falls_back_to_scikit_sundae(tmp_path, ca
     assert "libsundials-dev" in capsys.readouterr().err
     with pytest.raises(UsageError, match="libsundials-dev"):
         run_prepared_c(prepare(sc), integrator="native")
+
+
+SAMPLED = """\
+bgc: 1
+model: sampled_mass
+parameters:
+  m: {value: 2.0, unit: kg}
+  k: {value: 50.0, unit: N/m}
+  c: {value: 1.5, unit: N*s/m}
+discrete:
+  f_cmd: {initial: 1.0, unit: N}
+controllers:
+  ctl:
+    period: 0.001
+    update:
+      f_cmd: "{law}"
+elements:
+  push: {type: MSe, effort: f_cmd}
+  j: {type: "1"}
+  mass: {type: I, mass: m}
+  spring: {type: C, stiffness: k}
+  damper: {type: R, resistance: c}
+bonds:
+  - push -> j
+  - j -> mass
+  - j -> spring
+  - j -> damper
+"""
+
+
+@pytest.mark.parametrize("law, changes", [("f_cmd", False), ("1 - 20*spring.q", True)])
+def test_native_controller_samples_in_c(tmp_path, cache, law, changes):
+    """A 1 ms controller run in C. One that holds its value: no restart at all and far fewer
+    steps than samples (the steps pass over the samples, the controller reads the
+    interpolated state). One whose output changes at every sample: a restart at each of the
+    2000 samples; states and commanded force agree with the default backend (both at rtol
+    1e-9) to 1e-5 of their amplitude: measured 2.2e-6, CVODE's own error after restarting at
+    order 1 at every sample (Radau's is 2e-13 against a run at 1e-12), and with CVODE through
+    scikit-sundae, which restarts at the same samples, to 1e-9."""
+    if _native_available():
+        pytest.skip(_native_available())
+    from bgc.backends.sundials import run_prepared_c
+    (tmp_path / "m.yaml").write_text(SAMPLED.replace("{law}", law), encoding="utf-8")
+    sc = tmp_path / "s.yaml"
+    sc.write_text("bgc: 1\nscenario: sampled\nmodel: m.yaml\ntime: {end: 2.0, dt: 0.01}\n"
+                  "solver: {method: Radau, rtol: 1.0e-9, atol: 1.0e-12}\nrecord: [states, discrete]\n",
+                  encoding="utf-8")
+    ref, _ = run_prepared(prepare(sc))
+    got, out = run_prepared_c(prepare(sc), integrator="native")
+    assert out.status == "success", out.message
+    if changes:
+        assert out.solvers == 1 + 2000
+    else:
+        assert out.solvers == 1 and out.steps < 2000 / 2
+    a, b = _signals(ref), _signals(got)
+    for name in ("mass.p", "spring.q", "f_cmd"):
+        assert np.max(np.abs(b[name] - a[name])) <= 1e-5 * max(np.max(np.abs(a[name])), 1e-300), name
+    if changes and importlib.util.find_spec("sksundae"):
+        other, _ = run_prepared_c(prepare(sc), integrator="scikit-sundae")
+        c = _signals(other)
+        for name in ("mass.p", "spring.q", "f_cmd"):
+            assert np.max(np.abs(b[name] - c[name])) <= 1e-9 * np.max(np.abs(c[name])), name
