@@ -66,25 +66,26 @@ HANDWRITTEN = {
 }
 
 
-def handwritten(which: str, repeat: int):
-    """Median CPU seconds of a hand-written C + CVODE baseline, or None (skipped, with a message)."""
-    source, libs, args = HANDWRITTEN[which]
+def build_handwritten(which: str, folder: Path):
+    """The executable of a hand-written C + CVODE baseline, or None (skipped, with a message)."""
+    source, libs, _ = HANDWRITTEN[which]
     cc = shutil.which("cc") or shutil.which("gcc")
     if not cc or not Path("/usr/include/cvode/cvode.h").exists():
         print(f"hand-written {which} + CVODE: skipped (no SUNDIALS headers: apt-get install libsundials-dev)")
         return None
-    with tempfile.TemporaryDirectory() as d:
-        exe = Path(d) / "baseline"
-        r = subprocess.run([cc, "-O2", "-I/usr/include/suitesparse", str(ROOT / "bench" / source), "-o", str(exe),
-                            "-lsundials_cvode", "-lsundials_nvecserial", *libs, "-lm"], capture_output=True, text=True)
-        if r.returncode != 0:
-            print(f"hand-written {which} + CVODE: skipped (build failed)\n" + r.stderr[-2000:])
-            return None
-        times = []
-        for _ in range(repeat):
-            out = subprocess.run([str(exe), *args], capture_output=True, text=True, check=True).stdout
-            times.append(float(out.split()[0]))   # the program prints its own CPU time (clock())
-        return statistics.median(times)
+    exe = folder / f"baseline_{which.replace(' ', '_')}"
+    r = subprocess.run([cc, "-O2", "-I/usr/include/suitesparse", str(ROOT / "bench" / source), "-o", str(exe),
+                        "-lsundials_cvode", "-lsundials_nvecserial", *libs, "-lm"], capture_output=True, text=True)
+    if r.returncode != 0:
+        print(f"hand-written {which} + CVODE: skipped (build failed)\n" + r.stderr[-2000:])
+        return None
+    return exe
+
+
+def run_handwritten(which: str, exe: Path) -> float:
+    """CPU seconds of one run (the program prints its own CPU time, clock(), without start-up)."""
+    out = subprocess.run([str(exe), *HANDWRITTEN[which][2]], capture_output=True, text=True, check=True).stdout
+    return float(out.split()[0])
 
 
 def sparse_threshold(repeat: int) -> None:
@@ -117,15 +118,21 @@ def main() -> None:
                  ("four-wheel ABS stop, 1 ms", ROOT / "models" / "braking" / "abs_four_wheel_stop.yaml", None, True)]
         if args.v8:
             cases.append(("V8 start-up, 2 s", ROOT / "models" / "engine" / "v8_start.yaml", None, False))
-        rows = []
-        for label, sc, t_end, with_python in cases:
+        baselines = {"quarter car": build_handwritten("quarter car", Path(d)),
+                     "chain": build_handwritten("chain", Path(d))}
+        keys = ["quarter car", "chain", None, None]
+        rows, hw = [], {}
+        for (label, sc, t_end, with_python), key in zip(cases, keys):
+            exe = baselines.get(key) if key else None
             prep = prepare(sc, t_end=t_end)
             n = len(prep.module.STATES)
             for which in ("native", "scikit-sundae"):     # builds and caches the libraries
                 _, out = run_prepared_c(prepare(sc, t_end=t_end), integrator=which)
                 assert out.status == "success", out.message
-            py, cn, cs, drv = [], [], [], []
-            for _ in range(args.repeat):
+            py, cn, cs, drv, base = [], [], [], [], []
+            for _ in range(args.repeat):      # interleaved, so that a change of load hits every column
+                if exe is not None:
+                    base.append(run_handwritten(key, exe))
                 if with_python:
                     py.append(cpu(lambda: run_prepared(prepare(sc, t_end=t_end))))
                 cs.append(cpu(lambda: run_prepared_c(prepare(sc, t_end=t_end), integrator="scikit-sundae")))
@@ -134,7 +141,8 @@ def main() -> None:
             span = float(prep.t_eval[-1] - prep.t_eval[0])
             med = statistics.median
             rows.append((label, n, med(py) if py else None, med(cs), med(cn), med(drv), span))
-        hw = {"quarter car": handwritten("quarter car", args.repeat), "chain": handwritten("chain", args.repeat)}
+            if key:
+                hw[key] = med(base) if base else None
     print(f"{'case':<27} {'states':>6} {'python+Radau':>12} {'sksundae':>9} {'native':>8} {'driver':>8} "
           f"{'speed-up':>8} {'real time':>9} {'driver rt':>9}   (CPU s, median of {args.repeat})")
     for label, n, py, cs, cn, drv, span in rows:
@@ -142,7 +150,7 @@ def main() -> None:
         up = f"{py / cn:>7.1f}x" if py is not None else f"{'-':>8}"
         print(f"{label:<27} {n:>6} {pys} {cs:>9.4f} {cn:>8.4f} {drv:>8.4f} {up} {span / cn:>8.0f}x {span / drv:>8.0f}x")
     for key, row in (("quarter car", rows[0]), ("chain", rows[1])):
-        if hw[key] is not None:
+        if hw.get(key) is not None:
             print(f"hand-written {key} + CVODE: {hw[key]:.4f} s; native / hand-written = {row[4] / hw[key]:.2f}x "
                   f"(whole run: preparing, integrating, recording every signal), driver alone {row[5] / hw[key]:.2f}x; "
                   f"scikit-sundae / hand-written = {row[3] / hw[key]:.1f}x")
