@@ -385,3 +385,22 @@ def test_native_controller_samples_in_c(tmp_path, cache, law, changes):
         c = _signals(other)
         for name in ("mass.p", "spring.q", "f_cmd"):
             assert np.max(np.abs(b[name] - c[name])) <= 1e-9 * np.max(np.abs(c[name])), name
+
+
+def test_native_driver_compiles_warning_free_under_strict_flags(tmp_path):
+    """cvode_driver.c under -std=c99 -Wall -Wextra -Werror (with and without KLU), with each
+    compiler on PATH: the flags bgc's generated C meets."""
+    if _native_available():
+        pytest.skip(_native_available())
+    from bgc.backends import native
+    from bgc.backends.c_build import STRICT, compile_shared
+    sources = {"cvode_driver.c": native.SOURCE.read_text(encoding="utf-8"),
+               "cvode_driver.h": native.HEADER.read_text(encoding="utf-8")}
+    klu = native.driver_library()[1]
+    compilers = [c for c in ("gcc", "clang") if shutil.which(c)] or [shutil.which("cc")]
+    for cc in compilers:
+        for with_klu in sorted({False, klu}):
+            flags = (*STRICT, *native.SUNDIALS_INCLUDE) + (("-DBGC_WITH_KLU",) if with_klu else ())
+            libs = native.LIBS + (native.KLU_LIBS if with_klu else ()) + ("-lm",)
+            compile_shared(sources, tmp_path / f"driver_{cc}_{with_klu}.so", cc, flags, libs)
+            assert (tmp_path / f"driver_{cc}_{with_klu}.so").stat().st_size > 0
