@@ -103,6 +103,10 @@ def sparse_threshold(repeat: int) -> None:
             print(f"{2 * cells:>6} {times['dense']:>9.4f} {times['klu']:>9.4f} {times['dense'] / times['klu']:>9.2f}")
 
 
+def times(x: float) -> str:
+    return f"{x:>8.0f}x" if x >= 100 else f"{x:>8.1f}x"
+
+
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--repeat", type=int, default=5)
@@ -148,7 +152,7 @@ def main() -> None:
     for label, n, py, cs, cn, drv, span in rows:
         pys = f"{py:>12.4f}" if py is not None else f"{'-':>12}"
         up = f"{py / cn:>7.1f}x" if py is not None else f"{'-':>8}"
-        print(f"{label:<27} {n:>6} {pys} {cs:>9.4f} {cn:>8.4f} {drv:>8.4f} {up} {span / cn:>8.3g}x {span / drv:>8.3g}x")
+        print(f"{label:<27} {n:>6} {pys} {cs:>9.4f} {cn:>8.4f} {drv:>8.4f} {up} {times(span / cn)} {times(span / drv)}")
     for key, row in (("quarter car", rows[0]), ("chain", rows[1])):
         if hw.get(key) is not None:
             print(f"hand-written {key} + CVODE: {hw[key]:.4f} s; native / hand-written = {row[4] / hw[key]:.2f}x "
