@@ -106,6 +106,7 @@ double bgc_input_value(bgc_run *r, int i, double t)
         }
         return vv[lo] + (vv[lo + 1] - vv[lo]) * (t - tt[lo]) / (tt[lo + 1] - tt[lo]);
     }
+    case 7: return r->in_fns[(int)d[0]](t);
     default: return r->in_cb(i, t);
     }
 }

@@ -6,6 +6,7 @@ typedef int (*bgc_fn)(double t, const double *x, const double *u, const double *
 typedef int (*bgc_kfn)(int k, double t, const double *x, const double *u, const double *p, double *ws,
                        double *out);
 typedef double (*bgc_input_cb)(int i, double t);
+typedef double (*bgc_scalar_fn)(double t);
 
 typedef struct bgc_run {
     /* model: n states, m = n (+ 2 audit integrals), n_in inputs then n_disc discrete values in u */
@@ -21,10 +22,12 @@ typedef struct bgc_run {
     const long long *sp_colptr, *sp_rowind;
     const int *sp_model_slot, *sp_audit_slot;
     /* inputs: kind per input (0 constant, 1 step, 2 ramp, 3 sine, 4 pulse, 5 table,
-       6 Python callback), its parameters at in_data + in_off[i] */
+       6 Python callback, 7 compiled expression in_fns[data[0]]), its parameters at
+       in_data + in_off[i] */
     const int *in_kind, *in_off;
     const double *in_data;
     bgc_input_cb in_cb;
+    bgc_scalar_fn *in_fns;
     /* solver settings */
     double rtol;
     const double *atol;           /* m */

@@ -35,7 +35,7 @@ SPARSE_FROM = 20
 # steps, restarts
 LAST_RUN: dict = {}
 LOG_ROWS = 4096                     # discrete changes held in C between two returns
-KINDS = {"constant": 0, "step": 1, "ramp": 2, "sine": 3, "pulse": 4, "table": 5, "callback": 6}
+KINDS = {"constant": 0, "step": 1, "ramp": 2, "sine": 3, "pulse": 4, "table": 5, "callback": 6, "compiled": 7}
 END, ROOT, PAUSE, LOG_FULL = 0, 1, 2, 3
 FAIL, MODEL_FAIL, NONFINITE, TIMEOUT, INTERRUPT, CTRL_FAIL, SETUP_FAIL = -1, -2, -3, -4, -5, -6, -7
 
@@ -128,8 +128,18 @@ def _probe_times(sig, t0: float, t1: float) -> list[float]:
     return sorted(ts)
 
 
+def _expression_code(raw, parameters: dict):
+    """C code of an expression input (a string or {type: expression}), or None."""
+    from .. import scenario as sc
+    from .native_inputs import expression_c
+    text = raw if isinstance(raw, str) else (raw.expr if isinstance(raw, sc.Expression) else None)
+    return expression_c(text, parameters) if text is not None else None
+
+
 class NativeRun:
     """The driver's bgc_run for one prepared scenario, with every buffer it points at."""
+
+    _compile_inputs = True   # expression inputs compiled to C (False: Python callbacks)
 
     def __init__(self, gc, library, prep, hybrid, audit: bool, rtol, atol, max_step, t_eval, breakpoints):
         driver, klu = driver_library()
@@ -233,20 +243,36 @@ class NativeRun:
         r.sp_model_slot, r.sp_audit_slot = buf(model_slot, "int"), buf(audit_slot, "int")
 
     def _inputs(self, r, buf, prep, t0: float, t1: float):
-        """Each input as the driver evaluates it; a Python callback where it cannot (an
-        expression, a CSV table) or where its values would differ from bgc's."""
+        """Each input as the driver evaluates it: the kinds of bgc/inputs.py in C, expressions
+        compiled to C (bgc.backends.native_inputs); a Python callback where neither applies (a
+        CSV table, an expression the C printer cannot print) or where the values would differ
+        from bgc's own signal at the probe times."""
         sigs = list(prep.inputs)[:self.n_in]
         mod = prep.module
         defaults = dict(zip(mod.INPUTS, getattr(mod, "INPUT_DEFAULTS", ())))
-        kinds, offs, data = [], [], []
+        kinds, offs, data, codes = [], [], [], []
+        parameters = dict(zip(mod.PARAMETERS, prep.params))
         for sig in sigs:
-            spec = _input_spec(prep.scenario.inputs.get(sig.name, defaults.get(sig.name)))
+            raw = prep.scenario.inputs.get(sig.name, defaults.get(sig.name))
+            spec = _input_spec(raw)
+            if spec is None and self._compile_inputs:
+                code = _expression_code(raw, parameters)
+                if code is not None:
+                    spec = ("compiled", [len(codes)])
+                    codes.append(code)
             kind, par = spec if spec else ("callback", [])
             kinds.append(KINDS[kind])
             offs.append(len(data))
             data += par
         self.scalars = [s.scalar for s in sigs]
         ffi = self.ffi
+        if codes:
+            from .native_inputs import compiled_inputs
+            try:
+                self._fns = ffi.new("bgc_scalar_fn[]", [ffi.cast("bgc_scalar_fn", a) for a in compiled_inputs(codes)])
+                r.in_fns = self._fns
+            except (RuntimeError, OSError):   # not compiled: Python evaluates them
+                kinds = [KINDS["callback"] if k == KINDS["compiled"] else k for k in kinds]
 
         @ffi.callback("double(int, double)")
         def callback(i, t):

@@ -225,24 +225,32 @@ def _spring_scenario(tmp_path, force: str, end: float = 4.0, name: str = "s.yaml
     "{type: pulse, start: 0.25, width: 0.3, period: 0.8, base: -0.5, amplitude: 2.0}",
     "{type: table, time: [0.0, 0.5, 1.0, 3.0], value: [0.0, 2.0, -1.0, 0.5]}",
     "'2*sin(3*t) + t**2/10'",
+    "{type: expression, expr: 'max(0, 1 - abs(t - 2)) * exp(-t/5)'}",
+    "'python: 2*sin(3*t)'",
 ])
-def test_native_inputs_agree_with_the_default_backend(tmp_path, cache, force):
-    """Every input kind: the driver evaluates step, ramp, sine, pulse and inline tables in C
-    (equal to bgc's own signal at 500 points to 1e-13 relative: the same formulas, libm's
-    sin against Python's) and calls back into Python for expressions; the states agree with
-    the default backend to 1e-6 of their amplitude (both at rtol 1e-9: measured 1e-8)."""
+def test_native_inputs_agree_with_the_default_backend(tmp_path, cache, monkeypatch, force):
+    """Every input kind: the driver evaluates step, ramp, sine, pulse and inline tables in C,
+    expressions compiled to C (or, 'python:' here, by calling back into Python); equal to bgc's
+    own signal at 500 points to 1e-13 relative (the same formulas in another order, libm's
+    sin against Python's); the states agree with the default backend to 1e-6 of their
+    amplitude (both at rtol 1e-9: measured 1e-8)."""
     if _native_available():
         pytest.skip(_native_available())
     from bgc.backends import native
     from bgc.backends.c_build import build_library
     from bgc.backends.c_cache import load_generated_c
     from bgc.backends.sundials import run_prepared_c
+    callback = "python: " in force
+    if callback:
+        force = force.replace("python: ", "")
+        monkeypatch.setattr(native.NativeRun, "_compile_inputs", False)
     sc = _spring_scenario(tmp_path, force)
     prep = prepare(sc)
     gc = load_generated_c(prep.model_path, prep.model_sha256)
     nr = native.NativeRun(gc, build_library(gc), prep, None, False, 1e-6, 1e-9, None, prep.t_eval, ())
-    expression = force.startswith("'")
-    assert nr.input_kinds == [native.KINDS["callback" if expression else force.split(",")[0].split()[-1]]]
+    expression = force.startswith("'") or "expression" in force
+    kind = "callback" if callback else "compiled" if expression else force.split(",")[0].split()[-1]
+    assert nr.input_kinds == [native.KINDS[kind]]
     sig = prep.inputs[0]
     for t in np.linspace(-0.5, 5.0, 500):
         a, b = nr.lib.bgc_input_value(nr.r, 0, t), sig.scalar(t)
