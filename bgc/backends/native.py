@@ -100,7 +100,22 @@ def _open(model_declarations: str, model_library: str, driver: str):
     return ffi, ffi.dlopen(model_library), ffi.dlopen(driver)
 
 
-def _input_spec(spec):
+def _csv_table(spec, base_dir: Path):
+    """(times, values) of a CSV table input, read as bgc/inputs.py reads it, or None."""
+    import csv
+    import io
+    from ..source import read_text_file
+    text, problem = read_text_file(base_dir / spec.csv)
+    if text is None:
+        return None
+    try:
+        rows = list(csv.DictReader(io.StringIO(text, newline="")))
+        return [float(r[spec.time_column]) for r in rows], [float(r[spec.value_column]) for r in rows]
+    except (KeyError, ValueError, TypeError):
+        return None
+
+
+def _input_spec(spec, base_dir: Path | None = None):
     """(kind, parameters) of a scenario input the driver evaluates itself, or None."""
     from .. import scenario as sc
     if isinstance(spec, (int, float)) and not isinstance(spec, bool):
@@ -116,13 +131,21 @@ def _input_spec(spec):
                         spec.amplitude, 2 * math.pi * spec.frequency, spec.phase]
     if isinstance(spec, sc.Pulse):
         return "pulse", [spec.start, spec.period or 0.0, spec.width, spec.base, spec.amplitude]
-    if isinstance(spec, sc.Table) and spec.csv is None:
-        return "table", [len(spec.time), *map(float, spec.time), *map(float, spec.value)]
+    if isinstance(spec, sc.Table):
+        tv = (spec.time, spec.value) if spec.csv is None else \
+            (_csv_table(spec, base_dir) if base_dir is not None else None)
+        if tv is not None and len(tv[0]) and len(tv[0]) == len(tv[1]):
+            return "table", [len(tv[0]), *map(float, tv[0]), *map(float, tv[1])]
     return None
 
 
-def _probe_times(sig, t0: float, t1: float) -> list[float]:
+def _probe_times(sig, t0: float, t1: float, knots=()) -> list[float]:
+    """Where an input evaluated in C is compared with bgc's own signal: the ends, two inner
+    points, around the first breakpoints, and the first knots of a table and between them."""
     ts = {t0, t1, 0.5 * (t0 + t1), t0 + 0.1234 * (t1 - t0)}
+    knots = list(knots[:50])
+    ts.update(knots)
+    ts.update(0.5 * (a + b) for a, b in zip(knots, knots[1:]))
     for b in sig.breakpoints[:50]:
         ts.update((b, b - 1e-9 * max(1.0, abs(b)), b + 1e-9 * max(1.0, abs(b))))
     return sorted(ts)
@@ -245,8 +268,8 @@ class NativeRun:
     def _inputs(self, r, buf, prep, t0: float, t1: float):
         """Each input as the driver evaluates it: the kinds of bgc/inputs.py in C, expressions
         compiled to C (bgc.backends.native_inputs); a Python callback where neither applies (a
-        CSV table, an expression the C printer cannot print) or where the values would differ
-        from bgc's own signal at the probe times."""
+        CSV file that cannot be read again, an expression the C printer cannot print) or where
+        the values would differ from bgc's own signal at the probe times."""
         sigs = list(prep.inputs)[:self.n_in]
         mod = prep.module
         defaults = dict(zip(mod.INPUTS, getattr(mod, "INPUT_DEFAULTS", ())))
@@ -254,7 +277,7 @@ class NativeRun:
         parameters = dict(zip(mod.PARAMETERS, prep.params))
         for sig in sigs:
             raw = prep.scenario.inputs.get(sig.name, defaults.get(sig.name))
-            spec = _input_spec(raw)
+            spec = _input_spec(raw, Path(prep.scenario_path).parent)
             if spec is None and self._compile_inputs:
                 code = _expression_code(raw, parameters)
                 if code is not None:
@@ -289,7 +312,11 @@ class NativeRun:
         for i, sig in enumerate(sigs):
             if kinds[i] == KINDS["callback"]:
                 continue
-            for t in _probe_times(sig, t0, t1):
+            knots = ()
+            if kinds[i] == KINDS["table"]:
+                count = int(data[offs[i]])
+                knots = data[offs[i] + 1:offs[i] + 1 + count]
+            for t in _probe_times(sig, t0, t1, knots):
                 a, b = self.lib.bgc_input_value(r, i, t), sig.scalar(t)
                 if not (a == b or abs(a - b) <= 1e-13 * max(abs(a), abs(b))):
                     kinds[i] = KINDS["callback"]

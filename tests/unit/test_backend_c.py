@@ -224,6 +224,7 @@ def _spring_scenario(tmp_path, force: str, end: float = 4.0, name: str = "s.yaml
     "{type: sine, start: 0.3, offset: 0.1, amplitude: 2.0, frequency: 1.5, phase: 0.4}",
     "{type: pulse, start: 0.25, width: 0.3, period: 0.8, base: -0.5, amplitude: 2.0}",
     "{type: table, time: [0.0, 0.5, 1.0, 3.0], value: [0.0, 2.0, -1.0, 0.5]}",
+    "{type: table, csv: road.csv, time_column: s, value_column: v}",
     "'2*sin(3*t) + t**2/10'",
     "{type: expression, expr: 'max(0, 1 - abs(t - 2)) * exp(-t/5)'}",
     "'python: 2*sin(3*t)'",
@@ -244,6 +245,10 @@ def test_native_inputs_agree_with_the_default_backend(tmp_path, cache, monkeypat
     if callback:
         force = force.replace("python: ", "")
         monkeypatch.setattr(native.NativeRun, "_compile_inputs", False)
+    rng = np.random.default_rng(7)
+    times = np.cumsum(rng.uniform(0.005, 0.02, 400))   # 400 rows: no breakpoints (bgc's limit is 200)
+    (tmp_path / "road.csv").write_text("s,v\n" + "".join(f"{a:.17g},{b:.17g}\n" for a, b in
+                                                         zip(times, rng.normal(size=400))), encoding="utf-8")
     sc = _spring_scenario(tmp_path, force)
     prep = prepare(sc)
     gc = load_generated_c(prep.model_path, prep.model_sha256)
