@@ -154,6 +154,11 @@ def check_model(path: str | Path, preferred: str = "integral", text: str | None 
         report.graph = graph
         return report
     report.graph = graph
+    from .passes.units import declared_unit_problems
+    d = declared_unit_problems(graph, doc)
+    report.diagnostics += [_in_instance(x, doc) for x in d]
+    if has_errors(d):
+        return report
     if graph.interface:
         ports = ", ".join(p for p, _, _ in graph.interface)
         report.diagnostics.append(Diagnostic(
@@ -168,6 +173,9 @@ def check_model(path: str | Path, preferred: str = "integral", text: str | None 
     eqs, d = derive_equations(causal, tidy=tidy)
     report.equations = eqs
     report.diagnostics += [_in_instance(x, doc) for x in d]
+    if eqs is not None and not has_errors(d):
+        from .passes.units import infer_units
+        report.diagnostics += [_in_instance(x, doc) for x in infer_units(eqs, strict)[1]]
     if simulation and eqs is not None and preferred == "integral" and eqs.derivative:
         report.diagnostics += [_in_instance(x, doc) for x in _simulation_problems(eqs, graph, strict)]
     if preferred == "derivative":
@@ -314,6 +322,10 @@ def _kv(items, what: str) -> dict:
 
 def linearize(model, scenario=None, at=None, overrides=None, inputs=None, outputs=None):
     """Linear model of MODEL at an operating point (see bgc.analysis.linear)."""
+    return _linearize(model, scenario, at, overrides, inputs, outputs)[0]
+
+
+def _linearize(model, scenario=None, at=None, overrides=None, inputs=None, outputs=None):
     from .analysis.linear import linearize as _lin
     se = compile_model(model)
     point = _kv(at, "--at")
@@ -327,7 +339,7 @@ def linearize(model, scenario=None, at=None, overrides=None, inputs=None, output
         t0 = float(prep.t_eval[0])
         point = {**dict(zip(mod.STATES, prep.x0.tolist())),
                  **{s.name: s.scalar(t0) for s in prep.inputs}, **point}
-    return _lin(se, at=point, parameters=params, inputs=inputs, outputs=outputs, t=t0)
+    return _lin(se, at=point, parameters=params, inputs=inputs, outputs=outputs, t=t0), se
 
 
 def freqresp(model, output, scenario=None, at=None, overrides=None, inputs=None, outputs=None,
@@ -338,7 +350,9 @@ def freqresp(model, output, scenario=None, at=None, overrides=None, inputs=None,
     from . import __version__
     from .codegen.cache import sha256_file
     from .results import Signal, SimulationResult, write_results
-    lm = linearize(model, scenario, at, overrides, inputs, outputs)
+    from .passes.units import response_unit, unit_table
+    lm, se = _linearize(model, scenario, at, overrides, inputs, outputs)
+    units = unit_table(se.equations)
     freq = np.logspace(np.log10(fmin), np.log10(fmax), points)
     omega = 2 * np.pi * freq if unit == "Hz" else freq
     H = lm.frequency_response(omega) * (1j * omega)[:, None, None] ** derivative
@@ -349,13 +363,14 @@ def freqresp(model, output, scenario=None, at=None, overrides=None, inputs=None,
             name = f"{o}:{u}" + (f".s{derivative}" if derivative else "")
             what = f"{o} / {u}" + (f" × s^{derivative}" if derivative else "")
             mag = np.abs(h)
-            signals += [Signal(f"{name}.magnitude", mag, "", f"|H| of {what}", "response"),
+            gain = response_unit(units, o, u, derivative)  # unit of H: output unit / input unit
+            signals += [Signal(f"{name}.magnitude", mag, gain, f"|H| of {what}", "response"),
                         Signal(f"{name}.magnitude_db", 20 * np.log10(np.maximum(mag, 1e-300)), "dB",
                                f"20 log10 |H| of {what}", "response"),
-                        Signal(f"{name}.phase", np.degrees(np.unwrap(np.angle(h))), "deg",
+                        Signal(f"{name}.phase", np.degrees(np.unwrap(np.angle(h))), "degree",
                                f"phase of {what} (unwrapped)", "response"),
-                        Signal(f"{name}.real", h.real, "", f"Re H of {what}", "response"),
-                        Signal(f"{name}.imag", h.imag, "", f"Im H of {what}", "response")]
+                        Signal(f"{name}.real", h.real, gain, f"Re H of {what}", "response"),
+                        Signal(f"{name}.imag", h.imag, gain, f"Im H of {what}", "response")]
     prov = {"bgc_version": __version__, "model": str(model), "model_sha256": sha256_file(model),
             "analysis": "frequency response", "frequency_unit": unit, "derivative": derivative,
             "operating_point": str(lm.point),

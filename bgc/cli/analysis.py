@@ -148,7 +148,7 @@ def _bode(result, path: Path, unit: str) -> None:
         elif s.name.endswith(".phase"):
             ax_p.semilogx(result.time, s.values, label=s.name.removesuffix(".phase"))
     ax_m.set_ylabel("magnitude [dB]")
-    ax_p.set_ylabel("phase [deg]")
+    ax_p.set_ylabel("phase [degree]")
     ax_p.set_xlabel(f"frequency [{unit}]")
     for ax in (ax_m, ax_p):
         ax.grid(True, which="both", alpha=0.3)

@@ -25,7 +25,7 @@ from ..ir import Assignment, ImplicitBlock, StateEquations
 from ..naming import TIME, sym
 from ..passes.equations import state_description
 from ..passes.reduce import item_free as _free, needed_items as _needed
-from ..passes.units import infer_units
+from ..passes.units import unit_table
 from .c_printer import c_code, c_name
 from .header import input_parameter_lines
 
@@ -353,7 +353,7 @@ def generate_c(se: StateEquations, model_sha256: str = "", source_file: str = ""
     params = tuple(p.name for p in g.parameters)
     n, nu, npar = len(states), len(inputs), len(params)
     alias = se.outputs
-    units = infer_units(g)
+    units = unit_table(eqs).texts()
     index_xu = {s: i for i, s in enumerate(states)} | {s: n + i for i, s in enumerate(inputs)}
 
     offsets, nwork = {}, 0
@@ -490,7 +490,7 @@ def generate_c(se: StateEquations, model_sha256: str = "", source_file: str = ""
     # ---------------------------------------------------------------- data tables
     describe = [state_description(eqs, i) for i in range(n)]
     initial = tuple(eqs.initial) if eqs.initial else tuple(0.0 for _ in states)
-    disc_units = [(next((d.unit for d in g.discrete if d.name == nm), None) or "") for nm in discrete]
+    disc_units = [units.get(nm, "") for nm in discrete]
     disc_desc = [(next((d.description for d in g.discrete if d.name == nm), None) or "discrete variable")
                  for nm in discrete]
     data = [
@@ -499,11 +499,11 @@ def generate_c(se: StateEquations, model_sha256: str = "", source_file: str = ""
         _array("char *const", f"{P}_STATE_DESCRIPTIONS", describe, _cstr),
         _array("double", f"{P}_INITIAL", initial, _num),
         _array("char *const", f"{P}_INPUT_NAMES", inputs, _cstr),
-        _array("char *const", f"{P}_INPUT_UNITS", [i.unit or "" for i in g.inputs] + disc_units, _cstr),
+        _array("char *const", f"{P}_INPUT_UNITS", [units.get(i.name, "") for i in g.inputs] + disc_units, _cstr),
         _array("char *const", f"{P}_INPUT_DESCRIPTIONS", [i.description or "" for i in g.inputs] + disc_desc, _cstr),
         _array("double", f"{P}_INPUT_DEFAULTS", [i.default for i in g.inputs] + list(eqs.discrete_initial), _num),
         _array("char *const", f"{P}_PARAMETER_NAMES", params, _cstr),
-        _array("char *const", f"{P}_PARAMETER_UNITS", [p.unit or "" for p in g.parameters], _cstr),
+        _array("char *const", f"{P}_PARAMETER_UNITS", [units.get(p.name, "") for p in g.parameters], _cstr),
         _array("char *const", f"{P}_PARAMETER_DESCRIPTIONS", [p.description or "" for p in g.parameters], _cstr),
         _array("double", f"{P}_PARAMETER_DEFAULTS", [p.value for p in g.parameters], _num),
         _array("char *const", f"{P}_SIGNAL_NAMES", signal_names, _cstr),

@@ -32,7 +32,7 @@ from ..elements import REGISTRY
 from ..ir import ImplicitBlock, StateEquations
 from ..passes.equations import state_description
 from ..passes.reduce import item_free as _free, needed_items as _needed
-from ..passes.units import infer_units
+from ..passes.units import unit_table
 from ..naming import TIME, py_name, sym
 from .printer import scalar_code, vector_code
 from .tables import TABLE_HELPERS, table_source
@@ -390,6 +390,7 @@ def generate_module(se: StateEquations, model_sha256: str = "", source_file: str
     def used_names(names):
         return [x if sym(x) in used else "_" for x in names]
 
+    units = unit_table(eqs)  # UDUNITS text of every variable's unit (declared or derived)
     out: list[str] = []
     # The header is comments, not a docstring: it quotes user text (descriptions, units,
     # file names), and a comment line cannot be broken out of.
@@ -419,13 +420,13 @@ def generate_module(se: StateEquations, model_sha256: str = "", source_file: str
             f"DISCRETE = {discrete!r}", f"DISCRETE_INITIAL = {tuple(eqs.discrete_initial)!r}",
             f"PARAMETERS = {params!r}",
             f"PARAMETER_DEFAULTS = {tuple(p.value for p in g.parameters)!r}",
-            f"PARAMETER_UNITS = {tuple(p.unit or '' for p in g.parameters)!r}",
+            f"PARAMETER_UNITS = {tuple(units.text(p.name) for p in g.parameters)!r}",
             f"INPUT_DEFAULTS = {tuple(i.default for i in g.inputs)!r}",
-            f"DISCRETE_UNITS = {tuple((next((d.unit for d in g.discrete if d.name == n), None) or '') for n in discrete)!r}",
-            f"INPUT_UNITS = {tuple(i.unit or '' for i in g.inputs)!r}",
+            f"DISCRETE_UNITS = {tuple(units.text(n) for n in discrete)!r}",
+            f"INPUT_UNITS = {tuple(units.text(i.name) for i in g.inputs)!r}",
             _constant("ELEMENT_KINDS", dict((e.name, e.kind) for e in g.elements)),
             f"BOND_NAMES = {tuple(b.name for b in g.bonds)!r}",
-            _constant("UNITS", dict(sorted(infer_units(g).items()))),
+            _constant("UNITS", dict(sorted(units.texts().items()))),
             f"SENSORS = {dict((e.name, REGISTRY[e.kind].measures) for e in g.elements if REGISTRY[e.kind].measures)!r}",
             "", "",
             f"HAS_JACOBIAN = {se.has_jacobian!r}",

@@ -22,7 +22,7 @@ from ..ir import StateEquations
 from ..naming import sym
 from ..passes.equations import state_description
 from ..passes.reduce import item_free
-from ..passes.units import infer_units
+from ..passes.units import unit_table
 
 
 @dataclass(frozen=True)
@@ -78,7 +78,7 @@ def sensor_signals(se: StateEquations) -> list[str]:
 def variables(se: StateEquations, gc: GeneratedC) -> list[Variable]:
     eqs = se.equations
     g = eqs.causal.graph
-    units = infer_units(g)
+    units = unit_table(eqs).texts()
     n = len(gc.states)
     c = dict(gc.counts)
     out: list[Variable] = []
@@ -92,17 +92,17 @@ def variables(se: StateEquations, gc: GeneratedC) -> list[Variable]:
                             f"{u}/s" if u else "", derivative=i + 1))
     vr = 2 * n
     for inp in g.inputs:
-        out.append(Variable(inp.name, vr, "input", "continuous", None, inp.description or "", inp.unit or "",
+        out.append(Variable(inp.name, vr, "input", "continuous", None, inp.description or "", units.get(inp.name, ""),
                             float(inp.default)))
         vr += 1
     for j, d in enumerate(eqs.discrete):
         meta = next((x for x in g.discrete if x.name == str(d)), None)
         out.append(Variable(str(d), vr, "local", "discrete", "exact",
                             (meta.description if meta else None) or "discrete variable (controllers and events)",
-                            (meta.unit if meta else None) or "", float(eqs.discrete_initial[j])))
+                            units.get(str(d), ""), float(eqs.discrete_initial[j])))
         vr += 1
     for p in g.parameters:
-        out.append(Variable(p.name, vr, "parameter", "fixed", "exact", p.description or "", p.unit or "",
+        out.append(Variable(p.name, vr, "parameter", "fixed", "exact", p.description or "", units.get(p.name, ""),
                             float(p.value)))
         vr += 1
     sensors = set(sensor_signals(se))
