@@ -56,13 +56,13 @@ DISCRETE = ('stopped', 't_stop', 'x_stop', 'ecu.tau_b')
 DISCRETE_INITIAL = (0.0, 0.0, 0.0, 0.0)
 PARAMETERS = ('v_stop', 'car.m_w', 'car.m_c', 'car.g', 'car.c_aero', 'front.J_w', 'front.r_w', 'front.C1', 'front.C2', 'front.C3', 'front.C4', 'front.v_eps', 'brake.w_eps', 'ecu.tau_max', 'ecu.sigma_low', 'ecu.sigma_high')
 PARAMETER_DEFAULTS = (0.1, 40.0, 1200.0, 9.81, 0.1, 1.2, 0.3, 1.2801, 23.99, 0.52, 0.0, 0.5, 0.01, 1500.0, 0.2, 0.25)
-PARAMETER_UNITS = ('m/s', 'kg', 'kg', 'm/s^2', 'N*s^2/m^2', 'kg*m^2', 'm', '1', '1', '1', 's/m', 'm/s', 'rad/s', 'N*m', '1', '1')
+PARAMETER_UNITS = ('m/s', 'kg', 'kg', 'm/s^2', 'N s^2/m^2', 'kg m^2', 'm', '1', '1', '1', 's/m', 'm/s', 'rad/s', 'N m', '1', '1')
 INPUT_DEFAULTS = ()
-DISCRETE_UNITS = ('1', 's', 'm', 'N*m')
+DISCRETE_UNITS = ('1', 's', 'm', 'N m')
 INPUT_UNITS = ()
 ELEMENT_KINDS = {'car.j_v': '1', 'car.body': 'I', 'car.drag': 'R', 'front.j_v': '1', 'front.j_w': '1', 'front.wheel': 'I', 'front.tyre': 'RF', 'brake.j': '1', 'brake.pads': 'MR'}
 BOND_NAMES = ('b1', 'b2', 'car.b1', 'car.b2', 'front.b1', 'front.b2', 'front.b3', 'brake.b1')
-UNITS = {'b1.e': '', 'b1.f': '', 'b2.e': 'N*m', 'b2.f': 'rad/s', 'brake.b1.e': 'N*m', 'brake.b1.f': 'rad/s', 'brake.pads.e': 'N*m', 'brake.pads.f': 'rad/s', 'brake.pads.p': 'N*m*s', 'brake.pads.q': 'rad', 'car.b1.e': '', 'car.b1.f': '', 'car.b2.e': '', 'car.b2.f': '', 'car.body.e': '', 'car.body.f': '', 'car.body.p': '', 'car.body.q': '', 'car.drag.e': '', 'car.drag.f': '', 'car.drag.p': '', 'car.drag.q': '', 'front.b1.e': '', 'front.b1.f': '', 'front.b2.e': 'N*m', 'front.b2.f': 'rad/s', 'front.b3.e': 'N*m', 'front.b3.f': 'rad/s', 'front.tyre.v.e': '', 'front.tyre.v.f': '', 'front.tyre.w.e': 'N*m', 'front.tyre.w.f': 'rad/s', 'front.wheel.e': 'N*m', 'front.wheel.f': 'rad/s', 'front.wheel.p': 'N*m*s', 'front.wheel.q': 'rad'}
+UNITS = {'b1.e': 'N', 'b1.f': 'm/s', 'b2.e': 'N m', 'b2.f': 'rad/s', 'brake.b1.e': 'N m', 'brake.b1.f': 'rad/s', 'brake.pads.e': 'N m', 'brake.pads.f': 'rad/s', 'brake.tau_b': 'N m', 'brake.w_eps': 'rad/s', 'car.F_z': 'N', 'car.b1.e': 'N', 'car.b1.f': 'm/s', 'car.b2.e': 'N', 'car.b2.f': 'm/s', 'car.body.e': 'N', 'car.body.f': 'm/s', 'car.body.p': 'N s', 'car.body.q': 'm', 'car.c_aero': 'N s^2/m^2', 'car.drag.e': 'N', 'car.drag.f': 'm/s', 'car.g': 'm/s^2', 'car.m_c': 'kg', 'car.m_w': 'kg', 'ecu.sigma_high': '1', 'ecu.sigma_low': '1', 'ecu.slip': '1', 'ecu.tau_b': 'N m', 'ecu.tau_max': 'N m', 'front.C1': '1', 'front.C2': '1', 'front.C3': '1', 'front.C4': 's/m', 'front.F_z': 'N', 'front.J_w': 'kg m^2', 'front.b1.e': 'N', 'front.b1.f': 'm/s', 'front.b2.e': 'N m', 'front.b2.f': 'rad/s', 'front.b3.e': 'N m', 'front.b3.f': 'rad/s', 'front.mu': '1', 'front.r_w': 'm', 'front.slip': '1', 'front.tyre.v.e': 'N', 'front.tyre.v.f': 'm/s', 'front.tyre.w.e': 'N m', 'front.tyre.w.f': 'rad/s', 'front.v_eps': 'm/s', 'front.wheel.e': 'N m', 'front.wheel.f': 'rad/s', 'front.wheel.p': 'N m s', 'stopped': '1', 't_stop': 's', 'v_stop': 'm/s', 'x_stop': 'm'}
 SENSORS = {}
 
 

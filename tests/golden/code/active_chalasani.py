@@ -45,13 +45,13 @@ DISCRETE = ()
 DISCRETE_INITIAL = ()
 PARAMETERS = ('ms', 'mu', 'kt', 'g1', 'g2', 'g3', 'g4')
 PARAMETER_DEFAULTS = (240.0, 36.0, 160000.0, 4800.0, 1524.0, 1248.0, 958.0)
-PARAMETER_UNITS = ('kg', 'kg', 'N/m', 'N/m', 'N*s/m', 'N/m', 'N*s/m')
+PARAMETER_UNITS = ('kg', 'kg', 'N/m', 'N/m', 'N s/m', 'N/m', 'N s/m')
 INPUT_DEFAULTS = (0.0,)
 DISCRETE_UNITS = ()
 INPUT_UNITS = ('m/s',)
 ELEMENT_KINDS = {'road': 'Sf', 'j_t': '0', 'tyre': 'C', 'j_u': '1', 'wheel': 'I', 'j_a': '0', 'j_rel': '1', 'actuator': 'MSe', 'j_s': '1', 'body': 'I'}
 BOND_NAMES = ('b1', 'b2', 'b3', 'b4', 'b5', 'b6', 'b7', 'b8', 'b9')
-UNITS = {'actuator.e': 'N', 'actuator.f': 'm/s', 'actuator.p': 'N*s', 'actuator.q': 'm', 'b1.e': 'N', 'b1.f': 'm/s', 'b2.e': 'N', 'b2.f': 'm/s', 'b3.e': 'N', 'b3.f': 'm/s', 'b4.e': 'N', 'b4.f': 'm/s', 'b5.e': 'N', 'b5.f': 'm/s', 'b6.e': 'N', 'b6.f': 'm/s', 'b7.e': 'N', 'b7.f': 'm/s', 'b8.e': 'N', 'b8.f': 'm/s', 'b9.e': 'N', 'b9.f': 'm/s', 'body.e': 'N', 'body.f': 'm/s', 'body.p': 'N*s', 'body.q': 'm', 'road.e': 'N', 'road.f': 'm/s', 'road.p': 'N*s', 'road.q': 'm', 'tyre.e': 'N', 'tyre.f': 'm/s', 'tyre.p': 'N*s', 'tyre.q': 'm', 'wheel.e': 'N', 'wheel.f': 'm/s', 'wheel.p': 'N*s', 'wheel.q': 'm'}
+UNITS = {'X1': 'm', 'X2': 'm/s', 'X3': 'm', 'X4': 'm/s', 'actuator.e': 'N', 'actuator.f': 'm/s', 'actuator.q': 'm', 'b1.e': 'N', 'b1.f': 'm/s', 'b2.e': 'N', 'b2.f': 'm/s', 'b3.e': 'N', 'b3.f': 'm/s', 'b4.e': 'N', 'b4.f': 'm/s', 'b5.e': 'N', 'b5.f': 'm/s', 'b6.e': 'N', 'b6.f': 'm/s', 'b7.e': 'N', 'b7.f': 'm/s', 'b8.e': 'N', 'b8.f': 'm/s', 'b9.e': 'N', 'b9.f': 'm/s', 'body.e': 'N', 'body.f': 'm/s', 'body.p': 'N s', 'g1': 'N/m', 'g2': 'N s/m', 'g3': 'N/m', 'g4': 'N s/m', 'kt': 'N/m', 'ms': 'kg', 'mu': 'kg', 'road.e': 'N', 'road.f': 'm/s', 'tyre.e': 'N', 'tyre.f': 'm/s', 'tyre.q': 'm', 'u_act': 'N', 'v_road': 'm/s', 'wheel.e': 'N', 'wheel.f': 'm/s', 'wheel.p': 'N s'}
 SENSORS = {}
 
 

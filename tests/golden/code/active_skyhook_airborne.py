@@ -41,13 +41,13 @@ DISCRETE = ()
 DISCRETE_INITIAL = ()
 PARAMETERS = ('ms', 'mu', 'alpha_s', 'alpha_d', 'alpha_sky')
 PARAMETER_DEFAULTS = (240.0, 36.0, 16000.0, 980.0, 2000.0)
-PARAMETER_UNITS = ('kg', 'kg', 'N/m', 'N*s/m', 'N*s/m')
+PARAMETER_UNITS = ('kg', 'kg', 'N/m', 'N s/m', 'N s/m')
 INPUT_DEFAULTS = ()
 DISCRETE_UNITS = ()
 INPUT_UNITS = ()
 ELEMENT_KINDS = {'j_u': '1', 'wheel': 'I', 'j_a': '0', 'j_rel': '1', 'spring': 'C', 'damper': 'R', 'actuator': 'MSe', 'j_s': '1', 'body': 'I', 'v_body': 'Df'}
 BOND_NAMES = ('b1', 'b2', 'b3', 'b4', 'b5', 'b6', 'b7', 'b8', 'b9')
-UNITS = {'actuator.e': 'N', 'actuator.f': 'm/s', 'actuator.p': 'N*s', 'actuator.q': 'm', 'b1.e': 'N', 'b1.f': 'm/s', 'b2.e': 'N', 'b2.f': 'm/s', 'b3.e': 'N', 'b3.f': 'm/s', 'b4.e': 'N', 'b4.f': 'm/s', 'b5.e': 'N', 'b5.f': 'm/s', 'b6.e': 'N', 'b6.f': 'm/s', 'b7.e': 'N', 'b7.f': 'm/s', 'b8.e': 'N', 'b8.f': 'm/s', 'b9.e': 'N', 'b9.f': 'm/s', 'body.e': 'N', 'body.f': 'm/s', 'body.p': 'N*s', 'body.q': 'm', 'damper.e': 'N', 'damper.f': 'm/s', 'damper.p': 'N*s', 'damper.q': 'm', 'spring.e': 'N', 'spring.f': 'm/s', 'spring.p': 'N*s', 'spring.q': 'm', 'v_body.e': 'N', 'v_body.f': 'm/s', 'v_body.p': 'N*s', 'v_body.q': 'm', 'wheel.e': 'N', 'wheel.f': 'm/s', 'wheel.p': 'N*s', 'wheel.q': 'm'}
+UNITS = {'actuator.e': 'N', 'actuator.f': 'm/s', 'alpha_d': 'N s/m', 'alpha_s': 'N/m', 'alpha_sky': 'N s/m', 'b1.e': 'N', 'b1.f': 'm/s', 'b2.e': 'N', 'b2.f': 'm/s', 'b3.e': 'N', 'b3.f': 'm/s', 'b4.e': 'N', 'b4.f': 'm/s', 'b5.e': 'N', 'b5.f': 'm/s', 'b6.e': 'N', 'b6.f': 'm/s', 'b7.e': 'N', 'b7.f': 'm/s', 'b8.e': 'N', 'b8.f': 'm/s', 'b9.e': 'N', 'b9.f': 'm/s', 'body.e': 'N', 'body.f': 'm/s', 'body.p': 'N s', 'damper.e': 'N', 'damper.f': 'm/s', 'ms': 'kg', 'mu': 'kg', 'spring.e': 'N', 'spring.f': 'm/s', 'spring.q': 'm', 'v_body.e': 'N', 'v_body.f': 'm/s', 'wheel.e': 'N', 'wheel.f': 'm/s', 'wheel.p': 'N s'}
 SENSORS = {'v_body': 'f'}
 
 

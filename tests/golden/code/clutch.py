@@ -42,13 +42,13 @@ DISCRETE = ()
 DISCRETE_INITIAL = ()
 PARAMETERS = ('J_fly', 'J_load', 'R_o', 'R_i', 'mu_k', 'sigma_0')
 PARAMETER_DEFAULTS = (0.2, 0.1, 0.12, 0.08, 0.3, 0.002)
-PARAMETER_UNITS = ('kg*m^2', 'kg*m^2', 'm', 'm', '1', '1')
+PARAMETER_UNITS = ('kg m^2', 'kg m^2', 'm', 'm', '1', '1')
 INPUT_DEFAULTS = (0.0,)
 DISCRETE_UNITS = ()
 INPUT_UNITS = ('N',)
 ELEMENT_KINDS = {'j_fly': '1', 'flywheel': 'I', 'j_clutch': '0', 'clutch': 'MR', 'j_load': '1', 'load': 'I'}
 BOND_NAMES = ('b1', 'b2', 'b3', 'b4', 'b5')
-UNITS = {'b1.e': 'N*m', 'b1.f': 'rad/s', 'b2.e': 'N*m', 'b2.f': 'rad/s', 'b3.e': 'N*m', 'b3.f': 'rad/s', 'b4.e': 'N*m', 'b4.f': 'rad/s', 'b5.e': 'N*m', 'b5.f': 'rad/s', 'clutch.e': 'N*m', 'clutch.f': 'rad/s', 'clutch.p': 'N*m*s', 'clutch.q': 'rad', 'flywheel.e': 'N*m', 'flywheel.f': 'rad/s', 'flywheel.p': 'N*m*s', 'flywheel.q': 'rad', 'load.e': 'N*m', 'load.f': 'rad/s', 'load.p': 'N*m*s', 'load.q': 'rad'}
+UNITS = {'J_fly': 'kg m^2', 'J_load': 'kg m^2', 'N_clamp': 'N', 'R_i': 'm', 'R_o': 'm', 'b1.e': 'N m', 'b1.f': 'rad/s', 'b2.e': 'N m', 'b2.f': 'rad/s', 'b3.e': 'N m', 'b3.f': 'rad/s', 'b4.e': 'N m', 'b4.f': 'rad/s', 'b5.e': 'N m', 'b5.f': 'rad/s', 'clutch.e': 'N m', 'clutch.f': 'rad/s', 'flywheel.e': 'N m', 'flywheel.f': 'rad/s', 'flywheel.p': 'N m s', 'load.e': 'N m', 'load.f': 'rad/s', 'load.p': 'N m s', 'mu_k': '1', 'sigma_0': '1'}
 SENSORS = {}
 
 

@@ -45,13 +45,13 @@ DISCRETE = ()
 DISCRETE_INITIAL = ()
 PARAMETERS = ('Ra', 'La', 'Km', 'J_rotor', 'b_rotor', 'n_gear', 'J_load', 'b_load')
 PARAMETER_DEFAULTS = (1.0, 0.5, 0.01, 0.01, 0.1, 10.0, 0.5, 0.05)
-PARAMETER_UNITS = ('ohm', 'H', 'N*m/A', 'kg*m^2', 'N*m*s/rad', '1', 'kg*m^2', 'N*m*s/rad')
+PARAMETER_UNITS = ('ohm', 'H', 'N m/A', 'kg m^2', 'N m s/rad', '1', 'kg m^2', 'N m s/rad')
 INPUT_DEFAULTS = (0.0, 0.0)
 DISCRETE_UNITS = ()
-INPUT_UNITS = ('V', 'N*m')
+INPUT_UNITS = ('V', 'N m')
 ELEMENT_KINDS = {'supply': 'Se', 'j_arm': '1', 'r_a': 'R', 'l_a': 'I', 'motor': 'GY', 'j_rot': '1', 'b_rot': 'R', 'gear': 'TF', 'j_load': '1', 'inertia': 'I', 'b_fric': 'R', 'load': 'Se'}
 BOND_NAMES = ('b1', 'b2', 'b3', 'b4', 'b5', 'b6', 'b7', 'b8', 'b9', 'b10', 'b11')
-UNITS = {'b1.e': 'V', 'b1.f': 'A', 'b10.e': 'N*m', 'b10.f': 'rad/s', 'b11.e': 'N*m', 'b11.f': 'rad/s', 'b2.e': 'V', 'b2.f': 'A', 'b3.e': 'V', 'b3.f': 'A', 'b4.e': 'V', 'b4.f': 'A', 'b5.e': 'N*m', 'b5.f': 'rad/s', 'b6.e': 'N*m', 'b6.f': 'rad/s', 'b7.e': 'N*m', 'b7.f': 'rad/s', 'b8.e': 'N*m', 'b8.f': 'rad/s', 'b9.e': 'N*m', 'b9.f': 'rad/s', 'b_fric.e': 'N*m', 'b_fric.f': 'rad/s', 'b_fric.p': 'N*m*s', 'b_fric.q': 'rad', 'b_rot.e': 'N*m', 'b_rot.f': 'rad/s', 'b_rot.p': 'N*m*s', 'b_rot.q': 'rad', 'gear.in.e': 'N*m', 'gear.in.f': 'rad/s', 'gear.out.e': 'N*m', 'gear.out.f': 'rad/s', 'inertia.e': 'N*m', 'inertia.f': 'rad/s', 'inertia.p': 'N*m*s', 'inertia.q': 'rad', 'l_a.e': 'V', 'l_a.f': 'A', 'l_a.p': 'Wb', 'l_a.q': 'C', 'load.e': 'N*m', 'load.f': 'rad/s', 'load.p': 'N*m*s', 'load.q': 'rad', 'motor.in.e': 'V', 'motor.in.f': 'A', 'motor.out.e': 'N*m', 'motor.out.f': 'rad/s', 'r_a.e': 'V', 'r_a.f': 'A', 'r_a.p': 'Wb', 'r_a.q': 'C', 'supply.e': 'V', 'supply.f': 'A', 'supply.p': 'Wb', 'supply.q': 'C'}
+UNITS = {'J_load': 'kg m^2', 'J_rotor': 'kg m^2', 'Km': 'N m/A', 'La': 'H', 'Ra': 'ohm', 'b1.e': 'V', 'b1.f': 'A', 'b10.e': 'N m', 'b10.f': 'rad/s', 'b11.e': 'N m', 'b11.f': 'rad/s', 'b2.e': 'V', 'b2.f': 'A', 'b3.e': 'V', 'b3.f': 'A', 'b4.e': 'V', 'b4.f': 'A', 'b5.e': 'N m', 'b5.f': 'rad/s', 'b6.e': 'N m', 'b6.f': 'rad/s', 'b7.e': 'N m', 'b7.f': 'rad/s', 'b8.e': 'N m', 'b8.f': 'rad/s', 'b9.e': 'N m', 'b9.f': 'rad/s', 'b_fric.e': 'N m', 'b_fric.f': 'rad/s', 'b_load': 'N m s/rad', 'b_rot.e': 'N m', 'b_rot.f': 'rad/s', 'b_rotor': 'N m s/rad', 'gear.in.e': 'N m', 'gear.in.f': 'rad/s', 'gear.out.e': 'N m', 'gear.out.f': 'rad/s', 'inertia.e': 'N m', 'inertia.f': 'rad/s', 'inertia.p': 'N m s', 'l_a.e': 'V', 'l_a.f': 'A', 'l_a.p': 'V s', 'load.e': 'N m', 'load.f': 'rad/s', 'motor.in.e': 'V', 'motor.in.f': 'A', 'motor.out.e': 'N m', 'motor.out.f': 'rad/s', 'n_gear': '1', 'r_a.e': 'V', 'r_a.f': 'A', 'supply.e': 'V', 'supply.f': 'A', 'tau_load': 'N m', 'v_a': 'V'}
 SENSORS = {}
 
 

@@ -49,13 +49,13 @@ DISCRETE = ()
 DISCRETE_INITIAL = ()
 PARAMETERS = ('Rg', 'Cv', 'P_0', 'T_0', 'V_0', 'Cd_i', 'A_vi', 'Cd_o', 'A_vo', 'psi_reg')
 PARAMETER_DEFAULTS = (287.0, 718.0, 101325.0, 288.15, 5.55064e-05, 0.7, 0.0009621, 0.7, 0.0007069, 1e-06)
-PARAMETER_UNITS = ('J/(kg*K)', 'J/(kg*K)', 'Pa', 'K', 'm^3', '1', 'm^2', '1', 'm^2', '1')
+PARAMETER_UNITS = ('J/kg/K', 'J/kg/K', 'Pa', 'K', 'm^3', '1', 'm^2', '1', 'm^2', '1')
 INPUT_DEFAULTS = (0.0, 0.0, 0.0)
 DISCRETE_UNITS = ()
 INPUT_UNITS = ('m^3/s', '1', '1')
 ELEMENT_KINDS = {'chamber': 'CF', 'piston': 'Sf', 'atm_i': 'Se', 'j_i': '1', 'valve_i': 'MR', 'j_m': '0', 'j_o': '1', 'valve_o': 'MR', 'atm_o': 'Se', 'j_E': '0', 'work': 'MSf', 'enthalpy_i': 'MSf', 'enthalpy_o': 'MSf'}
 BOND_NAMES = ('b_V', 'b2', 'b3', 'b4', 'b_m', 'b6', 'b7', 'b8', 'b9', 'b10', 'b11', 'b_E')
-UNITS = {'atm_i.e': 'Pa', 'atm_i.f': 'm^3/s', 'atm_i.p': 'Pa*s', 'atm_i.q': 'm^3', 'atm_o.e': 'Pa', 'atm_o.f': 'm^3/s', 'atm_o.p': 'Pa*s', 'atm_o.q': 'm^3', 'b10.e': '', 'b10.f': '', 'b11.e': '', 'b11.f': '', 'b2.e': 'Pa', 'b2.f': 'm^3/s', 'b3.e': 'Pa', 'b3.f': 'm^3/s', 'b4.e': 'Pa', 'b4.f': 'm^3/s', 'b6.e': 'Pa', 'b6.f': 'm^3/s', 'b7.e': 'Pa', 'b7.f': 'm^3/s', 'b8.e': 'Pa', 'b8.f': 'm^3/s', 'b9.e': '', 'b9.f': '', 'b_E.e': '', 'b_E.f': '', 'b_V.e': 'Pa', 'b_V.f': 'm^3/s', 'b_m.e': 'Pa', 'b_m.f': 'm^3/s', 'chamber.E.e': '', 'chamber.E.f': '', 'chamber.V.e': 'Pa', 'chamber.V.f': 'm^3/s', 'chamber.m.e': 'Pa', 'chamber.m.f': 'm^3/s', 'enthalpy_i.e': '', 'enthalpy_i.f': '', 'enthalpy_i.p': '', 'enthalpy_i.q': '', 'enthalpy_o.e': '', 'enthalpy_o.f': '', 'enthalpy_o.p': '', 'enthalpy_o.q': '', 'piston.e': 'Pa', 'piston.f': 'm^3/s', 'piston.p': 'Pa*s', 'piston.q': 'm^3', 'valve_i.e': 'Pa', 'valve_i.f': 'm^3/s', 'valve_i.p': 'Pa*s', 'valve_i.q': 'm^3', 'valve_o.e': 'Pa', 'valve_o.f': 'm^3/s', 'valve_o.p': 'Pa*s', 'valve_o.q': 'm^3', 'work.e': '', 'work.f': '', 'work.p': '', 'work.q': ''}
+UNITS = {'A_vi': 'm^2', 'A_vo': 'm^2', 'Cd_i': '1', 'Cd_o': '1', 'Cv': 'J/kg/K', 'E_0': 'N m', 'E_gas': 'N m', 'P_0': 'Pa', 'P_cr': '1', 'P_gas': 'Pa', 'Pr_i': '1', 'Pr_o': '1', 'Rg': 'J/kg/K', 'T_0': 'K', 'T_gas': 'K', 'V_0': 'm^3', 'V_gas': 'm^3', 'atm_i.e': 'Pa', 'atm_i.f': 'N s/m', 'atm_o.e': 'Pa', 'atm_o.f': 'N s/m', 'b10.e': 'K', 'b10.f': 'W', 'b11.e': 'K', 'b11.f': 'W', 'b2.e': 'Pa', 'b2.f': 'N s/m', 'b3.e': 'Pa', 'b3.f': 'N s/m', 'b4.e': 'Pa', 'b4.f': 'N s/m', 'b6.e': 'Pa', 'b6.f': 'N s/m', 'b7.e': 'Pa', 'b7.f': 'N s/m', 'b8.e': 'Pa', 'b8.f': 'N s/m', 'b9.e': 'K', 'b9.f': 'W', 'b_E.e': 'K', 'b_E.f': 'W', 'b_V.e': 'Pa', 'b_V.f': 'm^3/s', 'b_m.e': 'Pa', 'b_m.f': 'N s/m', 'chamber.E.e': 'K', 'chamber.E.f': 'W', 'chamber.E.q': 'N m', 'chamber.V.e': 'Pa', 'chamber.V.f': 'm^3/s', 'chamber.V.q': 'm^3', 'chamber.m.e': 'Pa', 'chamber.m.f': 'N s/m', 'chamber.m.q': 'kg', 'dVdt': 'm^3/s', 'enthalpy_i.e': 'K', 'enthalpy_i.f': 'W', 'enthalpy_o.e': 'K', 'enthalpy_o.f': 'W', 'gam': '1', 'm_0': 'kg', 'm_gas': 'kg', 'piston.e': 'Pa', 'piston.f': 'm^3/s', 'psi_i': '1', 'psi_o': '1', 'psi_reg': '1', 'u_i': '1', 'u_o': '1', 'valve_i.e': 'Pa', 'valve_i.f': 'N s/m', 'valve_o.e': 'Pa', 'valve_o.f': 'N s/m', 'work.e': 'K', 'work.f': 'W'}
 SENSORS = {}
 
 

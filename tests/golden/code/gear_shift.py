@@ -47,13 +47,13 @@ DISCRETE = ()
 DISCRETE_INITIAL = ()
 PARAMETERS = ('J_in', 'J_out', 'k_sh', 'c_sh', 'n_from', 'n_to', 't_shift', 'T_shift', 'a_loss')
 PARAMETER_DEFAULTS = (0.25, 10.0, 10000.0, 30.0, 0.4992511233150274, 0.7446016381236039, 0.5, 0.08, 0.15)
-PARAMETER_UNITS = ('kg*m^2', 'kg*m^2', 'N*m/rad', 'N*m*s/rad', '1', '1', 's', 's', '1')
+PARAMETER_UNITS = ('kg m^2', 'kg m^2', 'N m/rad', 'N m s/rad', '1', '1', 's', 's', '1')
 INPUT_DEFAULTS = (0.0, 0.0)
 DISCRETE_UNITS = ()
-INPUT_UNITS = ('N*m', 'N*m')
+INPUT_UNITS = ('N m', 'N m')
 ELEMENT_KINDS = {'drive': 'Se', 'j_in': '1', 'input': 'I', 'gear': 'RMTF', 'j_a': '1', 'j_s': '0', 'j_tw': '1', 'shaft': 'C', 'shaft_damping': 'R', 'j_out': '1', 'output': 'I', 'load': 'Se'}
 BOND_NAMES = ('b1', 'b2', 'b3', 'b4', 'b5', 'b6', 'b7', 'b8', 'b9', 'b10', 'b11')
-UNITS = {'b1.e': 'N*m', 'b1.f': 'rad/s', 'b10.e': 'N*m', 'b10.f': 'rad/s', 'b11.e': 'N*m', 'b11.f': 'rad/s', 'b2.e': 'N*m', 'b2.f': 'rad/s', 'b3.e': 'N*m', 'b3.f': 'rad/s', 'b4.e': 'N*m', 'b4.f': 'rad/s', 'b5.e': 'N*m', 'b5.f': 'rad/s', 'b6.e': 'N*m', 'b6.f': 'rad/s', 'b7.e': 'N*m', 'b7.f': 'rad/s', 'b8.e': 'N*m', 'b8.f': 'rad/s', 'b9.e': 'N*m', 'b9.f': 'rad/s', 'drive.e': 'N*m', 'drive.f': 'rad/s', 'drive.p': 'N*m*s', 'drive.q': 'rad', 'gear.in.e': 'N*m', 'gear.in.f': 'rad/s', 'gear.out.e': 'N*m', 'gear.out.f': 'rad/s', 'input.e': 'N*m', 'input.f': 'rad/s', 'input.p': 'N*m*s', 'input.q': 'rad', 'load.e': 'N*m', 'load.f': 'rad/s', 'load.p': 'N*m*s', 'load.q': 'rad', 'output.e': 'N*m', 'output.f': 'rad/s', 'output.p': 'N*m*s', 'output.q': 'rad', 'shaft.e': 'N*m', 'shaft.f': 'rad/s', 'shaft.p': 'N*m*s', 'shaft.q': 'rad', 'shaft_damping.e': 'N*m', 'shaft_damping.f': 'rad/s', 'shaft_damping.p': 'N*m*s', 'shaft_damping.q': 'rad'}
+UNITS = {'J_in': 'kg m^2', 'J_out': 'kg m^2', 'T_drive': 'N m', 'T_load': 'N m', 'T_shift': 's', 'a_loss': '1', 'b1.e': 'N m', 'b1.f': 'rad/s', 'b10.e': 'N m', 'b10.f': 'rad/s', 'b11.e': 'N m', 'b11.f': 'rad/s', 'b2.e': 'N m', 'b2.f': 'rad/s', 'b3.e': 'N m', 'b3.f': 'rad/s', 'b4.e': 'N m', 'b4.f': 'rad/s', 'b5.e': 'N m', 'b5.f': 'rad/s', 'b6.e': 'N m', 'b6.f': 'rad/s', 'b7.e': 'N m', 'b7.f': 'rad/s', 'b8.e': 'N m', 'b8.f': 'rad/s', 'b9.e': 'N m', 'b9.f': 'rad/s', 'c_sh': 'N m s/rad', 'drive.e': 'N m', 'drive.f': 'rad/s', 'eta': '1', 'gear.in.e': 'N m', 'gear.in.f': 'rad/s', 'gear.out.e': 'N m', 'gear.out.f': 'rad/s', 'input.e': 'N m', 'input.f': 'rad/s', 'input.p': 'N m s', 'k_sh': 'N m/rad', 'load.e': 'N m', 'load.f': 'rad/s', 'mu_tau': '1', 'mu_w': '1', 'n_from': '1', 'n_to': '1', 'output.e': 'N m', 'output.f': 'rad/s', 'output.p': 'N m s', 's_shift': '1', 'shaft.e': 'N m', 'shaft.f': 'rad/s', 'shaft.q': 'rad', 'shaft_damping.e': 'N m', 'shaft_damping.f': 'rad/s', 't_shift': 's'}
 SENSORS = {}
 
 

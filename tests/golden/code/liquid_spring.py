@@ -48,13 +48,13 @@ DISCRETE = ()
 DISCRETE_INITIAL = ()
 PARAMETERS = ('D_p', 'D_r', 'H_in', 'h_1', 'C_d', 'beta', 'rho_0', 'mu_1', 'W', 'dP_reg')
 PARAMETER_DEFAULTS = (0.1, 0.05, 0.8, 0.4, 0.01, 1000000000.0, 970.0, 0.00412, 80000.0, 0.01)
-PARAMETER_UNITS = ('m', 'm', 'm', 'm', 'kg/(s*Pa^0.5)', 'Pa', 'kg/m^3', 'Pa*s', 'N', 'Pa')
+PARAMETER_UNITS = ('m', 'm', 'm', 'm', 'kg/s/Pa^0.5', 'Pa', 'kg/m^3', 'Pa s', 'N', 'Pa')
 INPUT_DEFAULTS = (0.0,)
 DISCRETE_UNITS = ()
 INPUT_UNITS = ('m/s',)
 ELEMENT_KINDS = {'rod': 'Sf', 'j_p': '1', 'tf_1': 'TF', 'tf_2': 'TF', 'chamber_1': 'CF', 'chamber_2': 'CF', 'j_o': '1', 'orifice': 'MR'}
 BOND_NAMES = ('b1', 'b2', 'b_V1', 'b_2', 'b_V2', 'b_m1', 'b_o', 'b_m2')
-UNITS = {'b1.e': 'N', 'b1.f': 'm/s', 'b2.e': 'N', 'b2.f': 'm/s', 'b_2.e': 'N', 'b_2.f': 'm/s', 'b_V1.e': '', 'b_V1.f': '', 'b_V2.e': '', 'b_V2.f': '', 'b_m1.e': '', 'b_m1.f': '', 'b_m2.e': '', 'b_m2.f': '', 'b_o.e': '', 'b_o.f': '', 'chamber_1.V.e': '', 'chamber_1.V.f': '', 'chamber_1.m.e': '', 'chamber_1.m.f': '', 'chamber_2.V.e': '', 'chamber_2.V.f': '', 'chamber_2.m.e': '', 'chamber_2.m.f': '', 'orifice.e': '', 'orifice.f': '', 'orifice.p': '', 'orifice.q': '', 'rod.e': 'N', 'rod.f': 'm/s', 'rod.p': 'N*s', 'rod.q': 'm', 'tf_1.in.e': 'N', 'tf_1.in.f': 'm/s', 'tf_1.out.e': '', 'tf_1.out.f': '', 'tf_2.in.e': 'N', 'tf_2.in.f': 'm/s', 'tf_2.out.e': '', 'tf_2.out.f': ''}
+UNITS = {'A_p': 'm^2', 'A_r': 'm^2', 'C_d': 'kg/s/Pa^0.5', 'D_o': 'Pa', 'D_p': 'm', 'D_r': 'm', 'F_rod': 'N', 'H_in': 'm', 'K_eq': 'N/m', 'P_0': 'Pa', 'P_1': 'Pa', 'P_2': 'Pa', 'V0_free': 'm^3', 'V_1': 'm^3', 'V_10': 'm^3', 'V_2': 'm^3', 'V_20': 'm^3', 'W': 'N', 'b1.e': 'N', 'b1.f': 'm/s', 'b2.e': 'N', 'b2.f': 'm/s', 'b_2.e': 'N', 'b_2.f': 'm/s', 'b_V1.e': 'Pa', 'b_V1.f': 'm^3/s', 'b_V2.e': 'Pa', 'b_V2.f': 'm^3/s', 'b_m1.e': 'Pa', 'b_m1.f': 'N s/m', 'b_m2.e': 'Pa', 'b_m2.f': 'N s/m', 'b_o.e': 'Pa', 'b_o.f': 'N s/m', 'beta': 'Pa', 'chamber_1.V.e': 'Pa', 'chamber_1.V.f': 'm^3/s', 'chamber_1.V.q': 'm^3', 'chamber_1.m.e': 'Pa', 'chamber_1.m.f': 'N s/m', 'chamber_1.m.q': 'kg', 'chamber_2.V.e': 'Pa', 'chamber_2.V.f': 'm^3/s', 'chamber_2.V.q': 'm^3', 'chamber_2.m.e': 'Pa', 'chamber_2.m.f': 'N s/m', 'chamber_2.m.q': 'kg', 'dP_reg': 'Pa', 'h_1': 'm', 'm_1': 'kg', 'm_10': 'kg', 'm_2': 'kg', 'm_20': 'kg', 'mdot_o': 'N s/m', 'mu_1': 'Pa s', 'orifice.e': 'Pa', 'orifice.f': 'N s/m', 'rho_0': 'kg/m^3', 'rho_c': 'kg/m^3', 'rod.e': 'N', 'rod.f': 'm/s', 's_o': 'Pa^0.5', 'tf_1.in.e': 'N', 'tf_1.in.f': 'm/s', 'tf_1.out.e': 'Pa', 'tf_1.out.f': 'm^3/s', 'tf_2.in.e': 'N', 'tf_2.in.f': 'm/s', 'tf_2.out.e': 'Pa', 'tf_2.out.f': 'm^3/s', 'v_rod': 'm/s', 'x_rod': 'm'}
 SENSORS = {}
 
 

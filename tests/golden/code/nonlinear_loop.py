@@ -46,7 +46,7 @@ DISCRETE_UNITS = ()
 INPUT_UNITS = ('V',)
 ELEMENT_KINDS = {'source': 'Se', 'j_a': '1', 'R1': 'R', 'j_mid': '0', 'R2': 'R', 'j_b': '1', 'R3': 'R', 'L': 'I'}
 BOND_NAMES = ('b1', 'b2', 'b3', 'b4', 'b5', 'b6', 'b7')
-UNITS = {'L.e': 'V', 'L.f': 'A', 'L.p': 'Wb', 'L.q': 'C', 'R1.e': 'V', 'R1.f': 'A', 'R1.p': 'Wb', 'R1.q': 'C', 'R2.e': 'V', 'R2.f': 'A', 'R2.p': 'Wb', 'R2.q': 'C', 'R3.e': 'V', 'R3.f': 'A', 'R3.p': 'Wb', 'R3.q': 'C', 'b1.e': 'V', 'b1.f': 'A', 'b2.e': 'V', 'b2.f': 'A', 'b3.e': 'V', 'b3.f': 'A', 'b4.e': 'V', 'b4.f': 'A', 'b5.e': 'V', 'b5.f': 'A', 'b6.e': 'V', 'b6.f': 'A', 'b7.e': 'V', 'b7.f': 'A', 'source.e': 'V', 'source.f': 'A', 'source.p': 'Wb', 'source.q': 'C'}
+UNITS = {'L.e': 'V', 'L.f': 'A', 'L.p': 'V s', 'L_val': 'H', 'R1.e': 'V', 'R1.f': 'A', 'R1_val': 'ohm', 'R2.e': 'V', 'R2.f': 'A', 'R3.e': 'V', 'R3.f': 'A', 'R3_val': 'ohm', 'b1.e': 'V', 'b1.f': 'A', 'b2.e': 'V', 'b2.f': 'A', 'b3.e': 'V', 'b3.f': 'A', 'b4.e': 'V', 'b4.f': 'A', 'b5.e': 'V', 'b5.f': 'A', 'b6.e': 'V', 'b6.f': 'A', 'b7.e': 'V', 'b7.f': 'A', 'g2': 'S', 'h2': 'A/V^3', 'source.e': 'V', 'source.f': 'A', 'v_s': 'V'}
 SENSORS = {}
 
 

@@ -43,13 +43,13 @@ DISCRETE = ()
 DISCRETE_INITIAL = ()
 PARAMETERS = ('ms', 'mu', 'ks', 'cs', 'kt')
 PARAMETER_DEFAULTS = (240.0, 36.0, 16000.0, 980.0, 160000.0)
-PARAMETER_UNITS = ('kg', 'kg', 'N/m', 'N*s/m', 'N/m')
+PARAMETER_UNITS = ('kg', 'kg', 'N/m', 'N s/m', 'N/m')
 INPUT_DEFAULTS = (0.0,)
 DISCRETE_UNITS = ()
 INPUT_UNITS = ('m/s',)
 ELEMENT_KINDS = {'road': 'Sf', 'j_t': '0', 'tyre': 'C', 'j_u': '1', 'wheel': 'I', 'j_a': '0', 'j_rel': '1', 'spring': 'C', 'damper': 'R', 'j_s': '1', 'body': 'I', 'v_body': 'Df'}
 BOND_NAMES = ('b1', 'b2', 'b3', 'b4', 'b5', 'b6', 'b7', 'b8', 'b9', 'b10', 'b11')
-UNITS = {'b1.e': 'N', 'b1.f': 'm/s', 'b10.e': 'N', 'b10.f': 'm/s', 'b11.e': 'N', 'b11.f': 'm/s', 'b2.e': 'N', 'b2.f': 'm/s', 'b3.e': 'N', 'b3.f': 'm/s', 'b4.e': 'N', 'b4.f': 'm/s', 'b5.e': 'N', 'b5.f': 'm/s', 'b6.e': 'N', 'b6.f': 'm/s', 'b7.e': 'N', 'b7.f': 'm/s', 'b8.e': 'N', 'b8.f': 'm/s', 'b9.e': 'N', 'b9.f': 'm/s', 'body.e': 'N', 'body.f': 'm/s', 'body.p': 'N*s', 'body.q': 'm', 'damper.e': 'N', 'damper.f': 'm/s', 'damper.p': 'N*s', 'damper.q': 'm', 'road.e': 'N', 'road.f': 'm/s', 'road.p': 'N*s', 'road.q': 'm', 'spring.e': 'N', 'spring.f': 'm/s', 'spring.p': 'N*s', 'spring.q': 'm', 'tyre.e': 'N', 'tyre.f': 'm/s', 'tyre.p': 'N*s', 'tyre.q': 'm', 'v_body.e': 'N', 'v_body.f': 'm/s', 'v_body.p': 'N*s', 'v_body.q': 'm', 'wheel.e': 'N', 'wheel.f': 'm/s', 'wheel.p': 'N*s', 'wheel.q': 'm'}
+UNITS = {'b1.e': 'N', 'b1.f': 'm/s', 'b10.e': 'N', 'b10.f': 'm/s', 'b11.e': 'N', 'b11.f': 'm/s', 'b2.e': 'N', 'b2.f': 'm/s', 'b3.e': 'N', 'b3.f': 'm/s', 'b4.e': 'N', 'b4.f': 'm/s', 'b5.e': 'N', 'b5.f': 'm/s', 'b6.e': 'N', 'b6.f': 'm/s', 'b7.e': 'N', 'b7.f': 'm/s', 'b8.e': 'N', 'b8.f': 'm/s', 'b9.e': 'N', 'b9.f': 'm/s', 'body.e': 'N', 'body.f': 'm/s', 'body.p': 'N s', 'cs': 'N s/m', 'damper.e': 'N', 'damper.f': 'm/s', 'ks': 'N/m', 'kt': 'N/m', 'ms': 'kg', 'mu': 'kg', 'road.e': 'N', 'road.f': 'm/s', 'spring.e': 'N', 'spring.f': 'm/s', 'spring.q': 'm', 'tyre.e': 'N', 'tyre.f': 'm/s', 'tyre.q': 'm', 'v_body.e': 'N', 'v_body.f': 'm/s', 'v_road': 'm/s', 'wheel.e': 'N', 'wheel.f': 'm/s', 'wheel.p': 'N s'}
 SENSORS = {'v_body': 'f'}
 
 

@@ -45,13 +45,13 @@ DISCRETE = ()
 DISCRETE_INITIAL = ()
 PARAMETERS = ('r_s', 'r_r', 'J_s', 'J_r', 'b_s', 'b_r', 'b_c')
 PARAMETER_DEFAULTS = (0.015, 0.039, 0.005, 0.02, 0.001, 0.002, 0.002)
-PARAMETER_UNITS = ('m', 'm', 'kg*m^2', 'kg*m^2', 'N*m*s/rad', 'N*m*s/rad', 'N*m*s/rad')
+PARAMETER_UNITS = ('m', 'm', 'kg m^2', 'kg m^2', 'N m s/rad', 'N m s/rad', 'N m s/rad')
 INPUT_DEFAULTS = (0.0, 0.0, 0.0)
 DISCRETE_UNITS = ()
-INPUT_UNITS = ('N*m', 'N*m', 'N*m')
+INPUT_UNITS = ('N m', 'N m', 'N m')
 ELEMENT_KINDS = {'drive_s': 'Se', 'j_sun': '1', 'sun': 'I', 'bear_s': 'R', 'tf_s': 'TF', 'drive_r': 'Se', 'j_ring': '1', 'ring': 'I', 'bear_r': 'R', 'tf_r': 'TF', 'j_torque': '0', 'j_carrier': '1', 'bear_c': 'R', 'load': 'Se'}
 BOND_NAMES = ('b1', 'b2', 'b3', 'b4', 'b5', 'b6', 'b7', 'b8', 'b9', 'b10', 'b11', 'b12', 'b13')
-UNITS = {'b1.e': 'N*m', 'b1.f': 'rad/s', 'b10.e': 'N*m', 'b10.f': 'rad/s', 'b11.e': 'N*m', 'b11.f': 'rad/s', 'b12.e': 'N*m', 'b12.f': 'rad/s', 'b13.e': 'N*m', 'b13.f': 'rad/s', 'b2.e': 'N*m', 'b2.f': 'rad/s', 'b3.e': 'N*m', 'b3.f': 'rad/s', 'b4.e': 'N*m', 'b4.f': 'rad/s', 'b5.e': 'N*m', 'b5.f': 'rad/s', 'b6.e': 'N*m', 'b6.f': 'rad/s', 'b7.e': 'N*m', 'b7.f': 'rad/s', 'b8.e': 'N*m', 'b8.f': 'rad/s', 'b9.e': 'N*m', 'b9.f': 'rad/s', 'bear_c.e': 'N*m', 'bear_c.f': 'rad/s', 'bear_c.p': 'N*m*s', 'bear_c.q': 'rad', 'bear_r.e': 'N*m', 'bear_r.f': 'rad/s', 'bear_r.p': 'N*m*s', 'bear_r.q': 'rad', 'bear_s.e': 'N*m', 'bear_s.f': 'rad/s', 'bear_s.p': 'N*m*s', 'bear_s.q': 'rad', 'drive_r.e': 'N*m', 'drive_r.f': 'rad/s', 'drive_r.p': 'N*m*s', 'drive_r.q': 'rad', 'drive_s.e': 'N*m', 'drive_s.f': 'rad/s', 'drive_s.p': 'N*m*s', 'drive_s.q': 'rad', 'load.e': 'N*m', 'load.f': 'rad/s', 'load.p': 'N*m*s', 'load.q': 'rad', 'ring.e': 'N*m', 'ring.f': 'rad/s', 'ring.p': 'N*m*s', 'ring.q': 'rad', 'sun.e': 'N*m', 'sun.f': 'rad/s', 'sun.p': 'N*m*s', 'sun.q': 'rad', 'tf_r.in.e': 'N*m', 'tf_r.in.f': 'rad/s', 'tf_r.out.e': 'N*m', 'tf_r.out.f': 'rad/s', 'tf_s.in.e': 'N*m', 'tf_s.in.f': 'rad/s', 'tf_s.out.e': 'N*m', 'tf_s.out.f': 'rad/s'}
+UNITS = {'J_r': 'kg m^2', 'J_s': 'kg m^2', 'b1.e': 'N m', 'b1.f': 'rad/s', 'b10.e': 'N m', 'b10.f': 'rad/s', 'b11.e': 'N m', 'b11.f': 'rad/s', 'b12.e': 'N m', 'b12.f': 'rad/s', 'b13.e': 'N m', 'b13.f': 'rad/s', 'b2.e': 'N m', 'b2.f': 'rad/s', 'b3.e': 'N m', 'b3.f': 'rad/s', 'b4.e': 'N m', 'b4.f': 'rad/s', 'b5.e': 'N m', 'b5.f': 'rad/s', 'b6.e': 'N m', 'b6.f': 'rad/s', 'b7.e': 'N m', 'b7.f': 'rad/s', 'b8.e': 'N m', 'b8.f': 'rad/s', 'b9.e': 'N m', 'b9.f': 'rad/s', 'b_c': 'N m s/rad', 'b_r': 'N m s/rad', 'b_s': 'N m s/rad', 'bear_c.e': 'N m', 'bear_c.f': 'rad/s', 'bear_r.e': 'N m', 'bear_r.f': 'rad/s', 'bear_s.e': 'N m', 'bear_s.f': 'rad/s', 'drive_r.e': 'N m', 'drive_r.f': 'rad/s', 'drive_s.e': 'N m', 'drive_s.f': 'rad/s', 'load.e': 'N m', 'load.f': 'rad/s', 'r_r': 'm', 'r_s': 'm', 'ring.e': 'N m', 'ring.f': 'rad/s', 'ring.p': 'N m s', 'sun.e': 'N m', 'sun.f': 'rad/s', 'sun.p': 'N m s', 'tau_c': 'N m', 'tau_r': 'N m', 'tau_s': 'N m', 'tf_r.in.e': 'N m', 'tf_r.in.f': 'rad/s', 'tf_r.out.e': 'N m', 'tf_r.out.f': 'rad/s', 'tf_s.in.e': 'N m', 'tf_s.in.f': 'rad/s', 'tf_s.out.e': 'N m', 'tf_s.out.f': 'rad/s'}
 SENSORS = {}
 
 

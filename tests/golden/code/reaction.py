@@ -47,13 +47,13 @@ DISCRETE = ()
 DISCRETE_INITIAL = ()
 PARAMETERS = ('Rg', 'T', 'p_tot', 'p_std', 'h_A', 's_A', 'h_B', 's_B', 'h_C', 's_C', 'k_plus')
 PARAMETER_DEFAULTS = (8.314462618, 700.0, 100000.0, 100000.0, 90290.0, 210.76, 0.0, 205.15, 33100.0, 240.04, 1.0)
-PARAMETER_UNITS = ('J/(mol*K)', 'K', 'Pa', 'Pa', 'J/mol', 'J/(mol*K)', 'J/mol', 'J/(mol*K)', 'J/mol', 'J/(mol*K)', 'mol/s')
+PARAMETER_UNITS = ('J/mol/K', 'K', 'Pa', 'Pa', 'J/mol', 'J/mol/K', 'J/mol', 'J/mol/K', 'J/mol', 'J/mol/K', 'mol/s')
 INPUT_DEFAULTS = ()
 DISCRETE_UNITS = ()
 INPUT_UNITS = ()
 ELEMENT_KINDS = {'species': 'CF', 'nu_A': 'TF', 'nu_B': 'TF', 'j_fwd': '1', 'rxn': 'RF', 'nu_C': 'TF'}
 BOND_NAMES = ('b1', 'b2', 'b3', 'b4', 'bond7', 'bond8', 'b7')
-UNITS = {'b1.e': '', 'b1.f': '', 'b2.e': '', 'b2.f': '', 'b3.e': '', 'b3.f': '', 'b4.e': '', 'b4.f': '', 'b7.e': '', 'b7.f': '', 'bond7.e': '', 'bond7.f': '', 'bond8.e': '', 'bond8.f': '', 'nu_A.in.e': '', 'nu_A.in.f': '', 'nu_A.out.e': '', 'nu_A.out.f': '', 'nu_B.in.e': '', 'nu_B.in.f': '', 'nu_B.out.e': '', 'nu_B.out.f': '', 'nu_C.in.e': '', 'nu_C.in.f': '', 'nu_C.out.e': '', 'nu_C.out.f': '', 'rxn.fwd.e': '', 'rxn.fwd.f': '', 'rxn.rev.e': '', 'rxn.rev.f': '', 'species.A.e': '', 'species.A.f': '', 'species.B.e': '', 'species.B.f': '', 'species.C.e': '', 'species.C.f': ''}
+UNITS = {'Rg': 'J/mol/K', 'T': 'K', 'b1.e': 'J/mol', 'b1.f': 'mol/s', 'b2.e': 'J/mol', 'b2.f': 'mol/s', 'b3.e': 'J/mol', 'b3.f': 'mol/s', 'b4.e': 'J/mol', 'b4.f': 'mol/s', 'b7.e': 'J/mol', 'b7.f': 'mol/s', 'bond7.e': 'J/mol', 'bond7.f': 'mol/s', 'bond8.e': 'J/mol', 'bond8.f': 'mol/s', 'h_A': 'J/mol', 'h_B': 'J/mol', 'h_C': 'J/mol', 'k_minus': 'mol/s', 'k_plus': 'mol/s', 'mu0_A': 'J/mol', 'mu0_B': 'J/mol', 'mu0_C': 'J/mol', 'nu_A.in.e': 'J/mol', 'nu_A.in.f': 'mol/s', 'nu_A.out.e': 'J/mol', 'nu_A.out.f': 'mol/s', 'nu_B.in.e': 'J/mol', 'nu_B.in.f': 'mol/s', 'nu_B.out.e': 'J/mol', 'nu_B.out.f': 'mol/s', 'nu_C.in.e': 'J/mol', 'nu_C.in.f': 'mol/s', 'nu_C.out.e': 'J/mol', 'nu_C.out.f': 'mol/s', 'p_std': 'Pa', 'p_tot': 'Pa', 'rxn.fwd.e': 'J/mol', 'rxn.fwd.f': 'mol/s', 'rxn.rev.e': 'J/mol', 'rxn.rev.f': 'mol/s', 's_A': 'J/mol/K', 's_B': 'J/mol/K', 's_C': 'J/mol/K', 'species.A.e': 'J/mol', 'species.A.f': 'mol/s', 'species.A.q': 'mol', 'species.B.e': 'J/mol', 'species.B.f': 'mol/s', 'species.B.q': 'mol', 'species.C.e': 'J/mol', 'species.C.f': 'mol/s', 'species.C.q': 'mol'}
 SENSORS = {}
 
 

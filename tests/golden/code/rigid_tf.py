@@ -39,13 +39,13 @@ DISCRETE = ()
 DISCRETE_INITIAL = ()
 PARAMETERS = ('J_in', 'J_out', 'n', 'b_out')
 PARAMETER_DEFAULTS = (0.01, 0.2, 0.25, 0.01)
-PARAMETER_UNITS = ('kg*m^2', 'kg*m^2', '1', 'N*m*s/rad')
+PARAMETER_UNITS = ('kg m^2', 'kg m^2', '1', 'N m s/rad')
 INPUT_DEFAULTS = (0.0,)
 DISCRETE_UNITS = ()
-INPUT_UNITS = ('N*m',)
+INPUT_UNITS = ('N m',)
 ELEMENT_KINDS = {'drive': 'Se', 'j_in': '1', 'J1': 'I', 'gear': 'TF', 'j_out': '1', 'J2': 'I', 'fric': 'R'}
 BOND_NAMES = ('b1', 'b2', 'b3', 'b4', 'b5', 'b6')
-UNITS = {'J1.e': 'N*m', 'J1.f': 'rad/s', 'J1.p': 'N*m*s', 'J1.q': 'rad', 'J2.e': 'N*m', 'J2.f': 'rad/s', 'J2.p': 'N*m*s', 'J2.q': 'rad', 'b1.e': 'N*m', 'b1.f': 'rad/s', 'b2.e': 'N*m', 'b2.f': 'rad/s', 'b3.e': 'N*m', 'b3.f': 'rad/s', 'b4.e': 'N*m', 'b4.f': 'rad/s', 'b5.e': 'N*m', 'b5.f': 'rad/s', 'b6.e': 'N*m', 'b6.f': 'rad/s', 'drive.e': 'N*m', 'drive.f': 'rad/s', 'drive.p': 'N*m*s', 'drive.q': 'rad', 'fric.e': 'N*m', 'fric.f': 'rad/s', 'fric.p': 'N*m*s', 'fric.q': 'rad', 'gear.in.e': 'N*m', 'gear.in.f': 'rad/s', 'gear.out.e': 'N*m', 'gear.out.f': 'rad/s'}
+UNITS = {'J1.e': 'N m', 'J1.f': 'rad/s', 'J1.p': 'N m s', 'J2.e': 'N m', 'J2.f': 'rad/s', 'J2.p': 'N m s', 'J_in': 'kg m^2', 'J_out': 'kg m^2', 'b1.e': 'N m', 'b1.f': 'rad/s', 'b2.e': 'N m', 'b2.f': 'rad/s', 'b3.e': 'N m', 'b3.f': 'rad/s', 'b4.e': 'N m', 'b4.f': 'rad/s', 'b5.e': 'N m', 'b5.f': 'rad/s', 'b6.e': 'N m', 'b6.f': 'rad/s', 'b_out': 'N m s/rad', 'drive.e': 'N m', 'drive.f': 'rad/s', 'fric.e': 'N m', 'fric.f': 'rad/s', 'gear.in.e': 'N m', 'gear.in.f': 'rad/s', 'gear.out.e': 'N m', 'gear.out.f': 'rad/s', 'n': '1', 'tau_in': 'N m'}
 SENSORS = {}
 
 

@@ -43,13 +43,13 @@ DISCRETE = ()
 DISCRETE_INITIAL = ()
 PARAMETERS = ('r_crank', 'l_rod', 'bore', 'R_p', 'J_fly', 'b_fly')
 PARAMETER_DEFAULTS = (0.043, 0.143, 0.086, 20.0, 0.15, 0.005)
-PARAMETER_UNITS = ('m', 'm', 'm', 'N*s/m', 'kg*m^2', 'N*m*s/rad')
+PARAMETER_UNITS = ('m', 'm', 'm', 'N s/m', 'kg m^2', 'N m s/rad')
 INPUT_DEFAULTS = (0.0, 0.0)
 DISCRETE_UNITS = ()
-INPUT_UNITS = ('Pa', 'N*m')
+INPUT_UNITS = ('Pa', 'N m')
 ELEMENT_KINDS = {'gas': 'Se', 'j_piston': '1', 'piston_friction': 'R', 'crank': 'MTF', 'j_crank': '1', 'flywheel': 'I', 'bearing': 'R', 'load': 'Se'}
 BOND_NAMES = ('b1', 'b2', 'b3', 'b4', 'b5', 'b6', 'b7')
-UNITS = {'b1.e': 'N', 'b1.f': 'm/s', 'b2.e': 'N', 'b2.f': 'm/s', 'b3.e': 'N', 'b3.f': 'm/s', 'b4.e': 'N*m', 'b4.f': 'rad/s', 'b5.e': 'N*m', 'b5.f': 'rad/s', 'b6.e': 'N*m', 'b6.f': 'rad/s', 'b7.e': 'N*m', 'b7.f': 'rad/s', 'bearing.e': 'N*m', 'bearing.f': 'rad/s', 'bearing.p': 'N*m*s', 'bearing.q': 'rad', 'crank.in.e': 'N*m', 'crank.in.f': 'rad/s', 'crank.out.e': 'N', 'crank.out.f': 'm/s', 'flywheel.e': 'N*m', 'flywheel.f': 'rad/s', 'flywheel.p': 'N*m*s', 'flywheel.q': 'rad', 'gas.e': 'N', 'gas.f': 'm/s', 'gas.p': 'N*s', 'gas.q': 'm', 'load.e': 'N*m', 'load.f': 'rad/s', 'load.p': 'N*m*s', 'load.q': 'rad', 'piston_friction.e': 'N', 'piston_friction.f': 'm/s', 'piston_friction.p': 'N*s', 'piston_friction.q': 'm'}
+UNITS = {'J_fly': 'kg m^2', 'R_p': 'N s/m', 'b1.e': 'N', 'b1.f': 'm/s', 'b2.e': 'N', 'b2.f': 'm/s', 'b3.e': 'N', 'b3.f': 'm/s', 'b4.e': 'N m', 'b4.f': 'rad/s', 'b5.e': 'N m', 'b5.f': 'rad/s', 'b6.e': 'N m', 'b6.f': 'rad/s', 'b7.e': 'N m', 'b7.f': 'rad/s', 'b_fly': 'N m s/rad', 'bearing.e': 'N m', 'bearing.f': 'rad/s', 'bore': 'm', 'crank.in.e': 'N m', 'crank.in.f': 'rad/s', 'crank.out.e': 'N', 'crank.out.f': 'm/s', 'flywheel.e': 'N m', 'flywheel.f': 'rad/s', 'flywheel.p': 'N m s', 'flywheel.q': 'rad', 'gas.e': 'N', 'gas.f': 'm/s', 'l_rod': 'm', 'load.e': 'N m', 'load.f': 'rad/s', 'p_gauge': 'Pa', 'piston_friction.e': 'N', 'piston_friction.f': 'm/s', 'r_crank': 'm', 'tau_load': 'N m'}
 SENSORS = {}
 
 

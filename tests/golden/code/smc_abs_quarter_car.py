@@ -59,13 +59,13 @@ DISCRETE = ('smc', 't_on', 'stopped', 't_stop', 'x_stop')
 DISCRETE_INITIAL = (0.0, 0.0, 0.0, 0.0, 0.0)
 PARAMETERS = ('m_w', 'm_c', 'g', 'J_w', 'r_w', 'c_aero', 'C1', 'C2', 'C3', 'tau_init', 'sigma_des', 'sigma_on', 'eta', 'phi', 'mu_hat_scale', 'v_eps', 'w_eps', 'v_stop')
 PARAMETER_DEFAULTS = (40.0, 1200.0, 9.81, 1.2, 0.3, 0.1, 1.2801, 23.99, 0.52, 1500.0, 0.15, 0.15, 3.0, 0.01, 1.0, 0.5, 0.01, 0.1)
-PARAMETER_UNITS = ('kg', 'kg', 'm/s^2', 'kg*m^2', 'm', 'N*s^2/m^2', '1', '1', '1', 'N*m', '1', '1', '1/s', '1', '1', 'm/s', 'rad/s', 'm/s')
+PARAMETER_UNITS = ('kg', 'kg', 'm/s^2', 'kg m^2', 'm', 'N s^2/m^2', '1', '1', '1', 'N m', '1', '1', '1/s', '1', '1', 'm/s', 'rad/s', 'm/s')
 INPUT_DEFAULTS = ()
 DISCRETE_UNITS = ('1', 's', '1', 's', 'm')
 INPUT_UNITS = ()
 ELEMENT_KINDS = {'tyre_body': 'MSe', 'j_v': '1', 'body': 'I', 'drag': 'R', 'tyre_wheel': 'MSe', 'j_w': '1', 'wheel': 'I', 'brake': 'MR'}
 BOND_NAMES = ('b1', 'b2', 'b3', 'b4', 'b5', 'b6')
-UNITS = {'b1.e': '', 'b1.f': '', 'b2.e': '', 'b2.f': '', 'b3.e': '', 'b3.f': '', 'b4.e': 'N*m', 'b4.f': 'rad/s', 'b5.e': 'N*m', 'b5.f': 'rad/s', 'b6.e': 'N*m', 'b6.f': 'rad/s', 'body.e': '', 'body.f': '', 'body.p': '', 'body.q': '', 'brake.e': 'N*m', 'brake.f': 'rad/s', 'brake.p': 'N*m*s', 'brake.q': 'rad', 'drag.e': '', 'drag.f': '', 'drag.p': '', 'drag.q': '', 'tyre_body.e': '', 'tyre_body.f': '', 'tyre_body.p': '', 'tyre_body.q': '', 'tyre_wheel.e': 'N*m', 'tyre_wheel.f': 'rad/s', 'tyre_wheel.p': 'N*m*s', 'tyre_wheel.q': 'rad', 'wheel.e': 'N*m', 'wheel.f': 'rad/s', 'wheel.p': 'N*m*s', 'wheel.q': 'rad'}
+UNITS = {'C1': '1', 'C2': '1', 'C3': '1', 'F_x': 'N', 'F_z': 'N', 'J_w': 'kg m^2', 'S': '1', 'b1.e': 'N', 'b1.f': 'm/s', 'b2.e': 'N', 'b2.f': 'm/s', 'b3.e': 'N', 'b3.f': 'm/s', 'b4.e': 'N m', 'b4.f': 'rad/s', 'b5.e': 'N m', 'b5.f': 'rad/s', 'b6.e': 'N m', 'b6.f': 'rad/s', 'body.e': 'N', 'body.f': 'm/s', 'body.p': 'N s', 'body.q': 'm', 'brake.e': 'N m', 'brake.f': 'rad/s', 'c_aero': 'N s^2/m^2', 'drag.e': 'N', 'drag.f': 'm/s', 'eta': '1/s', 'g': 'm/s^2', 'm_c': 'kg', 'm_w': 'kg', 'mu': '1', 'mu_hat': '1', 'mu_hat_scale': '1', 'phi': '1', 'q_eq': 'N m', 'r_w': 'm', 'sat_S': '1', 'sigma_des': '1', 'sigma_on': '1', 'slip': '1', 'smc': '1', 'stopped': '1', 't_on': 's', 't_stop': 's', 'tau_b': 'N m', 'tau_init': 'N m', 'tau_smc': 'N m', 'tyre_body.e': 'N', 'tyre_body.f': 'm/s', 'tyre_wheel.e': 'N m', 'tyre_wheel.f': 'rad/s', 'v_eps': 'm/s', 'v_stop': 'm/s', 'w_eps': 'rad/s', 'wheel.e': 'N m', 'wheel.f': 'rad/s', 'wheel.p': 'N m s', 'x_stop': 'm'}
 SENSORS = {}
 
 

@@ -41,13 +41,13 @@ DISCRETE = ('locked',)
 DISCRETE_INITIAL = (0.0,)
 PARAMETERS = ('J_T', 'w_lock', 'T_lc', 'w_s')
 PARAMETER_DEFAULTS = (0.3, 0.97, 300.0, 0.1)
-PARAMETER_UNITS = ('kg*m^2', '1', 'N*m', 'rad/s')
+PARAMETER_UNITS = ('kg m^2', '1', 'N m', 'rad/s')
 INPUT_DEFAULTS = (0.0, 0.0)
-DISCRETE_UNITS = ('',)
-INPUT_UNITS = ('rad/s', 'N*m')
+DISCRETE_UNITS = ('1',)
+INPUT_UNITS = ('rad/s', 'N m')
 ELEMENT_KINDS = {'engine': 'Sf', 'j_pump': '1', 'coupling': 'RMGY', 'j_turb': '1', 'turbine': 'I', 'load': 'Se'}
 BOND_NAMES = ('b1', 'b2', 'b3', 'b4', 'b5')
-UNITS = {'b1.e': 'N*m', 'b1.f': 'rad/s', 'b2.e': 'N*m', 'b2.f': 'rad/s', 'b3.e': 'N*m', 'b3.f': 'rad/s', 'b4.e': 'N*m', 'b4.f': 'rad/s', 'b5.e': 'N*m', 'b5.f': 'rad/s', 'coupling.in.e': 'N*m', 'coupling.in.f': 'rad/s', 'coupling.out.e': 'N*m', 'coupling.out.f': 'rad/s', 'engine.e': 'N*m', 'engine.f': 'rad/s', 'engine.p': 'N*m*s', 'engine.q': 'rad', 'load.e': 'N*m', 'load.f': 'rad/s', 'load.p': 'N*m*s', 'load.q': 'rad', 'turbine.e': 'N*m', 'turbine.f': 'rad/s', 'turbine.p': 'N*m*s', 'turbine.q': 'rad'}
+UNITS = {'J_T': 'kg m^2', 'T_lc': 'N m', 'T_load': 'N m', 'b1.e': 'N m', 'b1.f': 'rad/s', 'b2.e': 'N m', 'b2.f': 'rad/s', 'b3.e': 'N m', 'b3.f': 'rad/s', 'b4.e': 'N m', 'b4.f': 'rad/s', 'b5.e': 'N m', 'b5.f': 'rad/s', 'coupling.in.e': 'N m', 'coupling.in.f': 'rad/s', 'coupling.out.e': 'N m', 'coupling.out.f': 'rad/s', 'engine.e': 'N m', 'engine.f': 'rad/s', 'load.e': 'N m', 'load.f': 'rad/s', 'locked': '1', 'omega_p': 'rad/s', 'phi_K': 'rad/kg^0.5/m', 'phi_T': '1', 'turbine.e': 'N m', 'turbine.f': 'rad/s', 'turbine.p': 'N m s', 'w_lock': '1', 'w_s': 'rad/s'}
 SENSORS = {}
 
 
