@@ -365,7 +365,7 @@ def freqresp(model, output, scenario=None, at=None, overrides=None, inputs=None,
             mag = np.abs(h)
             gain = response_unit(units, o, u, derivative)  # unit of H: output unit / input unit
             signals += [Signal(f"{name}.magnitude", mag, gain, f"|H| of {what}", "response"),
-                        Signal(f"{name}.magnitude_db", 20 * np.log10(np.maximum(mag, 1e-300)), "dB",
+                        Signal(f"{name}.magnitude_db", 20 * np.log10(np.maximum(mag, 1e-300)), "1",
                                f"20 log10 |H| of {what}", "response"),
                         Signal(f"{name}.phase", np.degrees(np.unwrap(np.angle(h))), "degree",
                                f"phase of {what} (unwrapped)", "response"),

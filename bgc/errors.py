@@ -149,6 +149,11 @@ CODES: dict[str, str] = {
     "BGC701": "submodel not found",
     "BGC702": "submodel contains itself (or instances nested too deeply)",
     "BGC704": "submodel checked on its own (causality is assigned where it is used)",
+    "BGC801": "unknown or malformed unit",
+    "BGC802": "sum, min/max, branches or comparison of different units",
+    "BGC803": "function argument or exponent not dimensionless",
+    "BGC804": "variable's unit differs from the unit its law, junction or two-port gives",
+    "BGC805": "effort times flow of a bond is not a power",
     "BGC601": "scenario error",
     "BGC602": "solver failure",
 }

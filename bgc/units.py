@@ -219,8 +219,9 @@ def display_unit(u, declared=()):
 
 def format_unit(u) -> str:
     """UDUNITS text of a pint Unit: `N m`, `m/s`, `kg m^2`, `J/kg/K`, `1` (dimensionless).
-    A fractional exponent (an orifice's kg/(s Pa^0.5)) is written as `Pa^0.5`, which
-    UDUNITS does not parse: it has no fractional powers."""
+    UDUNITS has no fractional powers, and reads `Pa^0.5` as 5 (Pa^0 times .5): a fractional
+    exponent (an orifice coefficient kg/(s Pa^½)) is written `Pa^(1/2)`, which UDUNITS
+    refuses instead of misreading, and pint reads back."""
     num, den = [], []
     for name, p in u._units.items():
         sym = _symbol(name)
@@ -230,7 +231,7 @@ def format_unit(u) -> str:
         if p == 1:
             return sym
         p = float(p)
-        return f"{sym}^{int(p)}" if p.is_integer() else f"{sym}^{p:g}"
+        return f"{sym}^{int(p)}" if p.is_integer() else f"{sym}^({Fraction(p).limit_denominator(12)})"
 
     top = " ".join(power(s, p) for s, p in num) or "1"
     if not den:

@@ -186,6 +186,9 @@ def test_freqresp_hdf5_opens_in_xarray_with_frequency_coordinate(capsys, tmp_pat
                     for q in ("magnitude", "magnitude_db", "phase", "real", "imag")}
         assert set(ds.data_vars) == expected
         assert all(v.dims == ("frequency",) for v in ds.data_vars.values())
+        assert ds["body.f:v_road.phase"].attrs["units"] == "degree"      # UDUNITS, not "deg"
+        assert ds["body.f:v_road.magnitude"].attrs["units"] == "1"        # (m/s)/(m/s)
+        assert ds["spring.e:v_road.magnitude"].attrs["units"] == "N s/m"  # N/(m/s)
         s = 2j * np.pi * f
         H = np.polyval(NUM, s) / np.polyval(DEN, s)
         np.testing.assert_allclose(ds["body.f:v_road.magnitude"].values, np.abs(H), rtol=1e-9)
