@@ -28,13 +28,13 @@ MAX_EXPONENT = 12          # |n| of any written exponent (m^3, s^-2, Pa^0.5 are 
 PREFIXABLE = ("meter", "gram", "second", "ampere", "kelvin", "mole", "candela", "newton", "pascal",
               "joule", "watt", "coulomb", "volt", "farad", "ohm", "siemens", "weber", "tesla", "henry",
               "hertz", "liter", "bar", "watt_hour", "radian")
-PLAIN = ("minute", "hour", "day", "degree", "revolution", "revolutions_per_minute", "percent",
+PLAIN = ("minute", "hour", "day", "degree", "turn", "revolutions_per_minute", "percent",
          "metric_ton", "dimensionless")
-ANGLES = ("radian", "degree", "revolution")
+ANGLES = ("radian", "degree", "turn")    # pint's revolution is an alias of turn
 _PREFIXES = ("", "k", "M", "G", "m", "u", "n", "c")
 
 # symbols written for pint names where pint's own symbol is not UDUNITS text
-_SYMBOLS = {"ohm": "ohm", "degree": "degree", "liter": "L", "percent": "percent", "revolution": "rev",
+_SYMBOLS = {"ohm": "ohm", "degree": "degree", "liter": "L", "percent": "percent", "turn": "revolution",
             "revolutions_per_minute": "rpm", "metric_ton": "t"}
 
 _SAFE = re.compile(r"[A-Za-z0-9_ .*/^()%+\-]*")
@@ -55,7 +55,7 @@ def registry():
     """The one UnitRegistry of bgc (created on first use: importing pint costs ~0.4 s)."""
     import pint
     ureg = pint.UnitRegistry(autoconvert_offset_to_baseunit=False)
-    ureg.define("revolution = 2 * pi * radian = rev")
+    ureg.define("@alias revolution = rev")  # pint knows revolution, not its short name
     return ureg
 
 
@@ -65,12 +65,12 @@ def vocabulary() -> tuple[str, ...]:
     ureg = registry()
     out = []
     for name in PREFIXABLE:
-        sym = _symbol(name)
+        sym = _symbol(name).replace(" h", "h")
         out += [p + sym for p in _PREFIXES] + [name]
     for name in PLAIN:
         if name != "dimensionless":
             out += [_symbol(name), name]
-    out += ["rad", "deg", "1"]
+    out += ["rad", "deg", "rev", "1"]
     del ureg
     return tuple(dict.fromkeys(out))
 
@@ -78,8 +78,8 @@ def vocabulary() -> tuple[str, ...]:
 def _symbol(name: str) -> str:
     if name in _SYMBOLS:
         return _SYMBOLS[name]
-    sym = registry().get_symbol(name)
-    return sym.replace("µ", "u").replace("Ω", "ohm")
+    sym = registry().get_symbol(name).replace("µ", "u").replace("Ω", "ohm")
+    return sym[:-1] + " h" if sym.endswith("Wh") else sym   # UDUNITS: W h, kW h
 
 
 def _accepted(name: str) -> bool:

@@ -23,7 +23,7 @@ MODELS = [p for p in model_files([ROOT / "models"], submodels=False)]
     ("N*m", "N m"), ("kg*m^2", "kg m^2"), ("N*m*s/rad", "N m s/rad"), ("J/(mol*K)", "J/mol/K"),
     ("m s-1", "m/s"), ("m2", "m^2"), ("1", "1"), ("1/s", "1/s"), ("ohm", "ohm"), ("kN", "kN"),
     ("degree", "degree"), ("deg", "degree"), ("%", "percent"), ("rpm", "rpm"), ("km/h", "km/h"),
-    ("kg/(s*Pa^0.5)", "kg/s/Pa^(1/2)"),
+    ("kg/(s*Pa^0.5)", "kg/s/Pa^(1/2)"), ("kWh", "kW h"), ("rev/min", "revolution/min"),
 ])
 def test_accepted_units_are_written_as_udunits_text(text, udunits):
     assert format_unit(parse_unit(text)) == udunits
@@ -87,6 +87,8 @@ def udunits_problem(text: str) -> str | None:
 
 def test_the_grammar_check_can_fail():
     assert udunits_problem("N m") is None and udunits_problem("m/s") is None
+    assert all(udunits_problem(format_unit(parse_unit(t))) is None
+               for t in ("kWh", "rev/min", "rpm", "degree", "percent", "MPa", "km/h", "J/(mol*K)", "1"))
     assert udunits_problem("N*m") is not None and udunits_problem("kg m**2") is not None
 
 
