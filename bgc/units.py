@@ -152,6 +152,12 @@ def dimensionless():
     return registry().dimensionless
 
 
+@lru_cache(maxsize=None)
+def unit(name: str):
+    """A unit of the registry by pint name (watt, second, radian), looked up once."""
+    return registry().Unit(name)
+
+
 def same_dimensions(a, b) -> bool:
     return a.dimensionality == b.dimensionality
 
@@ -160,6 +166,9 @@ def angle_power(u) -> float:
     return sum(p for n, p in u._units.items() if n in ANGLES)
 
 
+# Units are values (hashable): the helpers below are memoised, as a model uses few units
+# many times over.
+@lru_cache(maxsize=4096)
 def without_angles(u):
     ureg = registry()
     out = ureg.dimensionless
@@ -191,11 +200,13 @@ def _preferred_table() -> dict:
     return table
 
 
+@lru_cache(maxsize=8192)
 def factor(a, b) -> float:
     """How many b one a is (a and b of the same dimensions)."""
     return float(registry().Quantity(1, a).to(b).magnitude)
 
 
+@lru_cache(maxsize=8192)
 def same_unit(a, b) -> bool:
     """Same dimensions and the same size: bgc computes with numbers as given and converts
     nothing, so 1 mm + 1 m is an error even though both are lengths."""
@@ -204,6 +215,11 @@ def same_unit(a, b) -> bool:
 
 def display_unit(u, declared=()):
     """The unit to write for a derived unit `u`: equal to it (same dimensions and size), readable."""
+    return _display(u, tuple(declared))
+
+
+@lru_cache(maxsize=4096)
+def _display(u, declared):
     table = _preferred_table()
     key = _key(u)
     flat = (u.dimensionality, 0)
@@ -217,6 +233,7 @@ def display_unit(u, declared=()):
     return u
 
 
+@lru_cache(maxsize=4096)
 def format_unit(u) -> str:
     """UDUNITS text of a pint Unit: `N m`, `m/s`, `kg m^2`, `J/kg/K`, `1` (dimensionless).
     UDUNITS has no fractional powers, and reads `Pa^0.5` as 5 (Pa^0 times .5): a fractional

@@ -16,7 +16,9 @@ number takes whatever unit its sum needs (`max(v, 0.5)`).
 """
 from __future__ import annotations
 
+from collections import deque
 from dataclasses import dataclass, field
+from functools import lru_cache
 
 import sympy as sp
 
@@ -143,16 +145,16 @@ class _Eval:
             return U.dimensionless()
         if type(e).__name__ == "Ddt":   # time derivative (derivative causality)
             u = self(e.args[0])
-            return u / U.registry().second if u is not None and u is not ANY else u
+            return u / U.unit("second") if u is not None and u is not ANY else u
         if isinstance(e, sp.atan2):
             self.same(e.args, e)
-            return U.registry().radian
+            return U.unit("radian")
         if isinstance(e, _DIMLESS_FUNCS + _ANGLE_FUNCS):
             u = self(e.args[0])
             if u is not None and u is not ANY and u.dimensionality != U.dimensionless().dimensionality:
                 self.note("BGC803", f"{type(e).__name__} of {_t(u)} (needs a dimensionless argument): "
                           f"{_short(e)}")
-            return U.registry().radian if isinstance(e, _ANGLE_FUNCS) else U.dimensionless()
+            return U.unit("radian") if isinstance(e, _ANGLE_FUNCS) else U.dimensionless()
         return None  # table lookups and other functions: unit from where the value is used
 
     def log_group(self, args):
@@ -259,7 +261,7 @@ def _solve(e, need, known: dict, ev: _Eval) -> dict:
         inv = (1 / sp.Rational(ex)) if ex.is_Rational else 1 / float(ex)
         return _solve(e.args[0], _pow(need, inv), known, ev)
     if type(e).__name__ == "Ddt":
-        return _solve(e.args[0], need * U.registry().second, known, ev)
+        return _solve(e.args[0], need * U.unit("second"), known, ev)
     if isinstance(e, _DIMLESS_FUNCS + _ANGLE_FUNCS) and ev(e.args[0]) is None:
         return _solve(e.args[0], U.dimensionless(), known, ev)
     return {}
@@ -326,14 +328,16 @@ def _power_pairs(graph) -> list[tuple[str, str, str, bool]]:
     return out
 
 
+@lru_cache(maxsize=4096)
 def _effort_of(power_flow):
-    return U.without_angles(U.registry().watt / power_flow)
+    return U.without_angles(U.unit("watt") / power_flow)
 
 
+@lru_cache(maxsize=4096)
 def _flow_of(effort):
-    f = U.without_angles(U.registry().watt / effort)
-    if f.dimensionality == (1 / U.registry().second).dimensionality:
-        f = f * U.registry().radian   # a flow of dimension 1/s is an angular velocity
+    f = U.without_angles(U.unit("watt") / effort)
+    if f.dimensionality == (1 / U.unit("second")).dimensionality:
+        f = f * U.unit("radian")   # a flow of dimension 1/s is an angular velocity
     return f
 
 
@@ -347,17 +351,17 @@ _SEED = {"mass": lambda u, W, s: W * s / u, "inertia": lambda u, W, s: W * s / u
 
 
 def _seed(graph, known, ev, put) -> bool:
-    """Fix the flow of one linear storage or resistor from its parameter; False if none is left."""
-    W, s = U.registry().watt, U.registry().second
+    """Fix the flows of the linear storages and resistors not reached yet from their
+    parameters (all at once: one more settling per stalled model, however many parts)."""
+    W, s = U.unit("watt"), U.unit("second")
+    done = False
     for el in graph.elements:
         if el.law is None or el.law.key not in _SEED or len(el.ports) != 1 or f"{el.name}.f" in known:
             continue
         u = ev(el.law.expr)
-        if u is None or u is ANY:
-            continue
-        if put(f"{el.name}.f", _pow(_SEED[el.law.key](u, W, s), 0.5)):
-            return True
-    return False
+        if u is not None and u is not ANY:
+            done |= put(f"{el.name}.f", _pow(_SEED[el.law.key](u, W, s), 0.5))
+    return done
 
 
 def _flags(equations, known, ev, put) -> bool:
@@ -377,7 +381,7 @@ def infer_units(eqs, strict: bool = False) -> tuple[UnitTable, list[Diagnostic]]
     declared = _declared(graph)
     declared_list = list(declared.values())
     known: dict = dict(declared)
-    known["t"] = U.registry().second
+    known["t"] = U.unit("second")
     equations = _equations(eqs)
     all_pairs = _power_pairs(graph)
     pairs = [(e, f, o) for e, f, o, true in all_pairs if true]
@@ -386,41 +390,76 @@ def infer_units(eqs, strict: bool = False) -> tuple[UnitTable, list[Diagnostic]]
     efforts = {e for e, _, _, _ in all_pairs}
     flows = {f for _, f, _, _ in all_pairs}
 
+    # worklist: an equation or a bond pair is looked at again only when one of its
+    # variables got a unit, so the work grows with the size of the model
+    uses: dict = {}
+    for i, q in enumerate(equations):
+        for n in (*q.names, q.target):
+            if n is not None:
+                uses.setdefault(n, []).append(("eq", i))
+    for j, (e, f, _) in enumerate(pairs):
+        uses.setdefault(e, []).append(("pair", j))
+        uses.setdefault(f, []).append(("pair", j))
+    queue: deque = deque()
+    queued: set = set()
+    active = [True] * len(equations)
+
+    def push(item):
+        if item not in queued:
+            queued.add(item)
+            queue.append(item)
+
     def put(name, u) -> bool:
         if name in known or u is None or u is ANY:
             return False
         if name in efforts:
             u = U.without_angles(u)
         elif name in flows:
-            u = _flow_of(U.registry().watt / U.without_angles(u))
+            u = _flow_of(U.unit("watt") / U.without_angles(u))
         known[name] = U.display_unit(u, declared_list)
+        for item in uses.get(name, ()):
+            push(item)
         return True
 
-    def settle(subset, last_resort):
-        for _ in range(200):  # sweeps; each settles a chain of equations in either order
-            changed = False
-            for order in (subset, reversed(subset)):
-                for q in order:
-                    if q.target is None:
-                        continue
-                    if q.target not in known:
-                        changed |= put(q.target, ev(q.expr))
-                    elif any(n not in known for n in q.names):
-                        for n, v in _solve(q.expr, known[q.target], known, ev).items():
-                            changed |= put(n, v)
-            for e, f, _ in pairs:
-                if e in known and f not in known:
-                    changed |= put(f, _flow_of(known[e]))
-                elif f in known and e not in known:
-                    changed |= put(e, _effort_of(known[f]))
-            if not changed and not _seed(graph, known, ev, put) and not (last_resort and _flags(subset, known, ev, put)):
+    def step(item):
+        kind, i = item
+        if kind == "pair":
+            e, f, _ = pairs[i]
+            if e in known and f not in known:
+                put(f, _flow_of(known[e]))
+            elif f in known and e not in known:
+                put(e, _effort_of(known[f]))
+            return
+        q = equations[i]
+        if not active[i] or q.target is None:
+            return
+        if q.target not in known:
+            put(q.target, ev(q.expr))
+        elif any(n not in known for n in q.names):
+            for n, v in _solve(q.expr, known[q.target], known, ev).items():
+                put(n, v)
+
+    def settle(last_resort):
+        for i in range(len(equations)):
+            push(("eq", i))
+        for j in range(len(pairs)):
+            push(("pair", j))
+        while True:
+            while queue:
+                item = queue.popleft()
+                queued.discard(item)
+                step(item)
+            subset = [q for q, a in zip(equations, active) if a]
+            if not _seed(graph, known, ev, put) and not (last_resort and _flags(subset, known, ev, put)):
                 break
 
     # Each side of a transformer or gyrator first takes its units from its own elements, so
     # that a modulus whose unit does not match its two bonds is reported at the two-port.
     kinds = {e.name: e.kind for e in graph.elements}
-    settle([q for q in equations if kinds.get(q.origin) not in _TWO_PORTS], False)
-    settle(equations, True)
+    active = [kinds.get(q.origin) not in _TWO_PORTS for q in equations]
+    settle(False)
+    active = [True] * len(equations)
+    settle(True)
     table = UnitTable({k: v for k, v in known.items() if k != "t" and not k.startswith("_")}, declared)
     return table, _check(graph, equations, pairs, known, strict)
 
@@ -456,12 +495,12 @@ def _check(graph, equations, pairs, known, strict) -> list[Diagnostic]:
             continue
         if not U.same_unit(known[q.target], u):
             if q.what == "state":
-                msg = f"state {q.target} is {_t(known[q.target])} but its rate is {_t(u / U.registry().second)}"
+                msg = f"state {q.target} is {_t(known[q.target])} but its rate is {_t(u / U.unit('second'))}"
             else:
                 msg = (f"{q.target} is {_t(known[q.target])} but its {q.what} gives {_t(u)}: "
                        f"{q.target} = {_short(q.expr)}")
             report("BGC804", q.origin, msg)
-    watt = U.registry().watt
+    watt = U.unit("watt")
     for e, f, origin in pairs:
         if e in known and f in known and (known[e] * known[f]).dimensionality != watt.dimensionality:
             report("BGC805", origin, f"effort {e} ({_t(known[e])}) times flow {f} ({_t(known[f])}) is "
@@ -487,4 +526,4 @@ def response_unit(table: UnitTable, output: str, input: str, derivative: int = 0
     o, i = table.units.get(output), table.units.get(input)
     if o is None or i is None:
         return ""
-    return U.format_unit(U.display_unit(o / i / U.registry().second ** derivative, ()))
+    return U.format_unit(U.display_unit(o / i / U.unit("second") ** derivative, ()))

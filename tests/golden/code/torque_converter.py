@@ -47,7 +47,7 @@ DISCRETE_UNITS = ('1',)
 INPUT_UNITS = ('rad/s', 'N m')
 ELEMENT_KINDS = {'engine': 'Sf', 'j_pump': '1', 'coupling': 'RMGY', 'j_turb': '1', 'turbine': 'I', 'load': 'Se'}
 BOND_NAMES = ('b1', 'b2', 'b3', 'b4', 'b5')
-UNITS = {'J_T': 'kg m^2', 'T_lc': 'N m', 'T_load': 'N m', 'b1.e': 'N m', 'b1.f': 'rad/s', 'b2.e': 'N m', 'b2.f': 'rad/s', 'b3.e': 'N m', 'b3.f': 'rad/s', 'b4.e': 'N m', 'b4.f': 'rad/s', 'b5.e': 'N m', 'b5.f': 'rad/s', 'coupling.in.e': 'N m', 'coupling.in.f': 'rad/s', 'coupling.out.e': 'N m', 'coupling.out.f': 'rad/s', 'engine.e': 'N m', 'engine.f': 'rad/s', 'load.e': 'N m', 'load.f': 'rad/s', 'locked': '1', 'omega_p': 'rad/s', 'phi_K': 'rad/kg^0.5/m', 'phi_T': '1', 'turbine.e': 'N m', 'turbine.f': 'rad/s', 'turbine.p': 'N m s', 'w_lock': '1', 'w_s': 'rad/s'}
+UNITS = {'J_T': 'kg m^2', 'T_lc': 'N m', 'T_load': 'N m', 'b1.e': 'N m', 'b1.f': 'rad/s', 'b2.e': 'N m', 'b2.f': 'rad/s', 'b3.e': 'N m', 'b3.f': 'rad/s', 'b4.e': 'N m', 'b4.f': 'rad/s', 'b5.e': 'N m', 'b5.f': 'rad/s', 'coupling.in.e': 'N m', 'coupling.in.f': 'rad/s', 'coupling.out.e': 'N m', 'coupling.out.f': 'rad/s', 'engine.e': 'N m', 'engine.f': 'rad/s', 'load.e': 'N m', 'load.f': 'rad/s', 'locked': '1', 'omega_p': 'rad/s', 'phi_K': 'rad/kg^(1/2)/m', 'phi_T': '1', 'turbine.e': 'N m', 'turbine.f': 'rad/s', 'turbine.p': 'N m s', 'w_lock': '1', 'w_s': 'rad/s'}
 SENSORS = {}
 
 
