@@ -3,6 +3,7 @@ dimensional checks (BGC801-805)."""
 from __future__ import annotations
 
 import builtins
+import json
 import re
 from pathlib import Path
 
@@ -299,3 +300,36 @@ bonds:
     r = check_model(f)
     got = [(d.code, d.span.line, d.span.column, d.subject, d.suggestion) for d in r.errors]
     assert got == [("BGC801", 4, 23, "m", None), ("BGC801", 5, 26, "k", "N*m"), ("BGC801", 7, 13, "F", None)]
+
+
+# ---------------------------------------------------------------------------------------------
+# the generated modules (the golden code of every model, which tests/golden keeps equal to
+# what `bgc export python` writes): what results record, they give a unit
+
+GOLDEN = sorted((ROOT / "tests/golden/code").glob("*.py"))
+
+
+def _constants(path: Path) -> dict:
+    import ast
+    out = {}
+    for node in ast.parse(path.read_text(encoding="utf-8")).body:
+        if isinstance(node, ast.Assign) and len(node.targets) == 1 and isinstance(node.targets[0], ast.Name):
+            name = node.targets[0].id
+            if name in ("STATES", "SIGNALS", "UNITS", "INPUTS", "INPUT_UNITS", "DISCRETE", "DISCRETE_UNITS"):
+                v = node.value
+                if isinstance(v, ast.Call):  # a large constant is written json.loads('...')
+                    out[name] = json.loads(ast.literal_eval(v.args[0]))
+                else:
+                    out[name] = ast.literal_eval(v)
+    return out
+
+
+@pytest.mark.parametrize("path", GOLDEN, ids=lambda p: p.stem)
+def test_every_recorded_signal_of_the_generated_module_has_a_unit(path):
+    c = _constants(path)
+    units = c["UNITS"]
+    assert [s for s in (*c["STATES"], *c["SIGNALS"]) if not units.get(s)] == []
+    assert len(c["INPUT_UNITS"]) == len(c["INPUTS"]) and all(c["INPUT_UNITS"])
+    assert len(c["DISCRETE_UNITS"]) == len(c["DISCRETE"]) and all(c["DISCRETE_UNITS"])
+    texts = {*units.values(), *c["INPUT_UNITS"], *c["DISCRETE_UNITS"]}
+    assert {t: udunits_problem(t) for t in texts if udunits_problem(t)} == {}
