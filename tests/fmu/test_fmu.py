@@ -62,7 +62,7 @@ def test_model_description_lists_every_variable_with_its_structure(fmus):
     assert by_name["v_road"].causality == "input" and by_name["v_road"].unit == "m/s"
     assert by_name["ks"].causality == "parameter" and float(by_name["ks"].start) == 16000.0
     assert by_name["ks"].description == "suspension stiffness"
-    assert by_name["body.p"].initial == "exact" and by_name["body.p"].unit == "N*s"
+    assert by_name["body.p"].initial == "exact" and by_name["body.p"].unit == "N s"
     ders = {d.variable.name: d for d in md.derivatives}
     assert set(ders) == {f"der({s})" for s in ("tyre.q", "wheel.p", "spring.q", "body.p")}
     assert ders["der(body.p)"].variable.derivative.name == "body.p"

@@ -10,7 +10,7 @@ from bgc.codegen.python_module import generate_module
 EVIL = '''bgc: 1
 model: evil
 parameters:
-  k: {value: 1.0, unit: "N/m\\"\\"\\"\\nimport os; os.system('touch pwned_unit')\\n\\"\\"\\"", description: "x\\"\\"\\"\\nimport os; os.system('touch pwned')\\n\\"\\"\\""}
+  k: {value: 1.0, unit: "N/m", description: "x\\"\\"\\"\\nimport os; os.system('touch pwned')\\n\\"\\"\\""}
   m: {value: 1.0, description: "line one\\rline two\\u2028three"}
 inputs:
   u_in: {description: "\\"\\"\\"; import os; os.system('touch pwned_input') #"}
@@ -21,6 +21,26 @@ elements:
   mass: {type: I, mass: m}
 bonds: [src -> j, j -> spring, j -> mass]
 '''
+
+
+EVIL_UNIT = '''bgc: 1
+model: evil_unit
+parameters:
+  k: {value: 1.0, unit: "N/m\\"\\"\\"\\nimport os; os.system('touch pwned_unit')\\n\\"\\"\\""}
+elements:
+  src: {type: Se, effort: 1}
+  j: {type: "1"}
+  spring: {type: C, stiffness: k}
+bonds: [src -> j, j -> spring]
+'''
+
+
+def test_a_unit_that_is_not_a_unit_never_reaches_the_generated_module(tmp_path):
+    model = tmp_path / "evil_unit.yaml"
+    model.write_text(EVIL_UNIT, encoding="utf-8")
+    r = bgc.check(model)
+    assert [(d.code, d.subject) for d in r.errors] == [("BGC801", "k")]
+    assert not any(p.name.startswith("pwned") for p in tmp_path.iterdir())
 
 
 def test_descriptions_cannot_break_out_of_the_generated_module(tmp_path):
