@@ -62,7 +62,6 @@ def registry():
 @lru_cache(maxsize=1)
 def vocabulary() -> tuple[str, ...]:
     """Unit symbols and names a model may write (for did-you-mean and the docs)."""
-    ureg = registry()
     out = []
     for name in PREFIXABLE:
         sym = _symbol(name).replace(" h", "h")
@@ -71,7 +70,6 @@ def vocabulary() -> tuple[str, ...]:
         if name != "dimensionless":
             out += [_symbol(name), name]
     out += ["rad", "deg", "rev", "1"]
-    del ureg
     return tuple(dict.fromkeys(out))
 
 
@@ -84,7 +82,7 @@ def _symbol(name: str) -> str:
 
 def _accepted(name: str) -> bool:
     for prefix, base, _suffix in registry().parse_unit_name(name):
-        if base in PLAIN or base in ANGLES and not prefix or base in PREFIXABLE:
+        if base in PREFIXABLE or base in PLAIN and not prefix:
             return True
     return False
 
@@ -156,10 +154,6 @@ def dimensionless():
 def unit(name: str):
     """A unit of the registry by pint name (watt, second, radian), looked up once."""
     return registry().Unit(name)
-
-
-def same_dimensions(a, b) -> bool:
-    return a.dimensionality == b.dimensionality
 
 
 def angle_power(u) -> float:

@@ -163,7 +163,10 @@ class _Eval:
         logs, rest = [], []
         for a in args:
             c, f = a.as_coeff_Mul()
-            (logs if isinstance(f, sp.log) and c.is_Rational else rest).append((c, f) if isinstance(f, sp.log) and c.is_Rational else a)
+            if isinstance(f, sp.log) and c.is_Rational:
+                logs.append((c, f))
+            else:
+                rest.append(a)
         if not logs:
             return args
         prod, unknown = U.dimensionless(), False
@@ -515,10 +518,6 @@ def _check(graph, equations, pairs, known, strict) -> list[Diagnostic]:
 def unit_table(eqs) -> UnitTable:
     """The unit table alone (code generation and results), without diagnostics."""
     return infer_units(eqs)[0]
-
-
-def parameter_units(graph, table: UnitTable) -> tuple[str, ...]:
-    return tuple(table.text(p.name) for p in graph.parameters)
 
 
 def response_unit(table: UnitTable, output: str, input: str, derivative: int = 0) -> str:

@@ -39,7 +39,7 @@ def test_unknown_units_are_refused_with_a_suggestion(text, suggestion):
 
 
 @pytest.mark.parametrize("text", ["m**99999999", "km^1000", "m^13", "__import__('os')", "m; import os",
-                                  "exp(1)", "", " ", "x" * 200, "N\u00b7m", "lambda: 0"])
+                                  "exp(1)", "", " ", "x" * 200, "kdegree", "N\u00b7m", "lambda: 0"])
 def test_unsafe_or_malformed_unit_text_is_refused(text):
     with pytest.raises(UnitTextError):
         parse_unit(text)
