@@ -130,11 +130,12 @@ parameters:
   G_pe:  {value: 20.0, unit: W/K, description: "conductance end plate-electrode (carbon paper and contact)", source: "chosen: k ≈ 0.5 W/(m K) through-plane over 0.25 mm, 100 cm²", latex: "G_{pe}"}
   G_fr:  {value: 0.2, unit: W/K, description: "conduction from an end plate to the stack frame (ambient)", source: "chosen for this example", latex: "G_{fr}"}
   h_cool: {value: 500.0, unit: W/(m^2*K), description: "forced-convection coefficient at the end plate (coolant)", source: "chosen: forced liquid cooling, 100-1000 W/(m² K) (Incropera & DeWitt, Table 1.1)", latex: "h_{c}"}
+  cm2_per_m2: {value: 1.0e+4, unit: cm^2/m^2, description: "unit conversion: square centimetres per square metre (keeps the area's unit checkable)", latex: "c_{A}"}
   eps_p: {value: 0.8, unit: "1", description: "emissivity of the end plates (graphite)", source: "order of oxidised graphite emissivity 0.7-0.9 (Incropera & DeWitt, Table A.11)", latex: "\\varepsilon_{p}"}
 inputs:
   i_load: {unit: A, default: 0, description: "current drawn by the electronic load"}
 signals:
-  A_m2:    {type: function, expr: "A_cell*1e-4", description: "cell area [m^2]"}
+  A_m2:    {type: function, expr: "A_cell/cm2_per_m2", description: "cell area [m^2]"}
   T_ca:    {type: function, expr: "ca.e", description: "cathode temperature, where the reaction is evaluated [K]"}
   J:       {type: function, expr: "nF.in.f", description: "reaction rate J = i/(n_e F), Eq. 6.155 [mol/s]"}
   mu_H:    {type: function, expr: "cp_H*(T_ca - T_0) - T_ca*(s_H + cp_H*log(T_ca/T_0) - Rg*log(p_H2/p_std))",
