@@ -50,13 +50,13 @@ DISCRETE = ()
 DISCRETE_INITIAL = ()
 PARAMETERS = ('ab.LHV', 'ab.T_ref', 'ab.M_H2', 'ab.M_H2O', 'ab.M_O2', 'ab.cp_H2', 'ab.cp_H2O', 'ab.cp_O2', 'ab.cp_N2', 'ab.C_AB', 'ab.T_AB0')
 PARAMETER_DEFAULTS = (119960510.0, 298.15, 0.00201588, 0.01801528, 0.0319988, 14983.53, 2290.722, 1089.728, 1167.191, 0.5, 1073.0)
-PARAMETER_UNITS = ('J/kg', 'K', 'kg/mol', 'kg/mol', 'kg/mol', 'J/(kg*K)', 'J/(kg*K)', 'J/(kg*K)', 'J/(kg*K)', 'J/K', 'K')
+PARAMETER_UNITS = ('J/kg', 'K', 'kg/mol', 'kg/mol', 'kg/mol', 'J/kg/K', 'J/kg/K', 'J/kg/K', 'J/kg/K', 'J/K', 'K')
 INPUT_DEFAULTS = (0.0, 0.0, 0.0, 0.0, 1073.0)
 DISCRETE_UNITS = ()
 INPUT_UNITS = ('kg/s', 'kg/s', 'kg/s', 'kg/s', 'K')
 ELEMENT_KINDS = {'ab.h_in': 'MSf', 'ab.h_r': 'MSf', 'ab.j_ab': '0', 'ab.gas_ab': 'C', 'ab.h_out': 'MSf'}
 BOND_NAMES = ('ab.b1', 'ab.b2', 'ab.b3', 'ab.b4')
-UNITS = {'ab.b1.e': '', 'ab.b1.f': '', 'ab.b2.e': '', 'ab.b2.f': '', 'ab.b3.e': '', 'ab.b3.f': '', 'ab.b4.e': '', 'ab.b4.f': '', 'ab.gas_ab.e': '', 'ab.gas_ab.f': '', 'ab.gas_ab.p': '', 'ab.gas_ab.q': '', 'ab.h_in.e': '', 'ab.h_in.f': '', 'ab.h_in.p': '', 'ab.h_in.q': '', 'ab.h_out.e': '', 'ab.h_out.f': '', 'ab.h_out.p': '', 'ab.h_out.q': '', 'ab.h_r.e': '', 'ab.h_r.f': '', 'ab.h_r.p': '', 'ab.h_r.q': ''}
+UNITS = {'T_in': 'K', 'ab.C_AB': 'J/K', 'ab.H_out': 'W', 'ab.LHV': 'J/kg', 'ab.M_H2': 'kg/mol', 'ab.M_H2O': 'kg/mol', 'ab.M_O2': 'kg/mol', 'ab.O2_excess': '1', 'ab.T_AB': 'K', 'ab.T_AB0': 'K', 'ab.T_in': 'K', 'ab.T_ref': 'K', 'ab.b1.e': 'K', 'ab.b1.f': 'W', 'ab.b2.e': 'K', 'ab.b2.f': 'W', 'ab.b3.e': 'K', 'ab.b3.f': 'W', 'ab.b4.e': 'K', 'ab.b4.f': 'W', 'ab.cp_H2': 'J/kg/K', 'ab.cp_H2O': 'J/kg/K', 'ab.cp_N2': 'J/kg/K', 'ab.cp_O2': 'J/kg/K', 'ab.cp_in': 'W/K', 'ab.cp_out': 'W/K', 'ab.gas_ab.e': 'K', 'ab.gas_ab.f': 'W', 'ab.gas_ab.q': 'N m', 'ab.h_in.e': 'K', 'ab.h_in.f': 'W', 'ab.h_out.e': 'K', 'ab.h_out.f': 'W', 'ab.h_r.e': 'K', 'ab.h_r.f': 'W', 'ab.mdot_H2': 'N s/m', 'ab.mdot_H2O': 'N s/m', 'ab.mdot_N2': 'N s/m', 'ab.mdot_O2': 'N s/m', 'ab.out_H2O': 'N s/m', 'ab.out_N2': 'N s/m', 'ab.out_O2': 'N s/m', 'mdot_H2': 'kg/s', 'mdot_H2O': 'kg/s', 'mdot_N2': 'kg/s', 'mdot_O2': 'kg/s'}
 SENSORS = {}
 
 

@@ -47,13 +47,13 @@ DISCRETE = ()
 DISCRETE_INITIAL = ()
 PARAMETERS = ('hx.UA', 'hx.cp_h', 'hx.cp_c', 'hx.C_h', 'hx.C_c', 'hx.T_h0', 'hx.T_c0', 'hx.C_eps')
 PARAMETER_DEFAULTS = (20.0, 1100.0, 1010.0, 10.0, 15.0, 1200.0, 300.0, 1e-06)
-PARAMETER_UNITS = ('W/K', 'J/(kg*K)', 'J/(kg*K)', 'J/K', 'J/K', 'K', 'K', '1')
+PARAMETER_UNITS = ('W/K', 'J/kg/K', 'J/kg/K', 'J/K', 'J/K', 'K', 'K', '1')
 INPUT_DEFAULTS = (0.01, 0.012, 1200.0, 300.0)
 DISCRETE_UNITS = ()
 INPUT_UNITS = ('kg/s', 'kg/s', 'K', 'K')
 ELEMENT_KINDS = {'hx.h_in': 'MSf', 'hx.h_out': 'MSf', 'hx.j_h': '0', 'hx.fluid_h': 'C', 'hx.c_in': 'MSf', 'hx.c_out': 'MSf', 'hx.j_c': '0', 'hx.fluid_c': 'C', 'hx.j_q': '1', 'hx.transfer': 'MR'}
 BOND_NAMES = ('hx.b1', 'hx.b2', 'hx.b3', 'hx.b4', 'hx.b5', 'hx.b6', 'hx.b7', 'hx.b8', 'hx.b9')
-UNITS = {'hx.b1.e': '', 'hx.b1.f': '', 'hx.b2.e': '', 'hx.b2.f': '', 'hx.b3.e': '', 'hx.b3.f': '', 'hx.b4.e': '', 'hx.b4.f': '', 'hx.b5.e': '', 'hx.b5.f': '', 'hx.b6.e': '', 'hx.b6.f': '', 'hx.b7.e': '', 'hx.b7.f': '', 'hx.b8.e': '', 'hx.b8.f': '', 'hx.b9.e': '', 'hx.b9.f': '', 'hx.c_in.e': '', 'hx.c_in.f': '', 'hx.c_in.p': '', 'hx.c_in.q': '', 'hx.c_out.e': '', 'hx.c_out.f': '', 'hx.c_out.p': '', 'hx.c_out.q': '', 'hx.fluid_c.e': '', 'hx.fluid_c.f': '', 'hx.fluid_c.p': '', 'hx.fluid_c.q': '', 'hx.fluid_h.e': '', 'hx.fluid_h.f': '', 'hx.fluid_h.p': '', 'hx.fluid_h.q': '', 'hx.h_in.e': '', 'hx.h_in.f': '', 'hx.h_in.p': '', 'hx.h_in.q': '', 'hx.h_out.e': '', 'hx.h_out.f': '', 'hx.h_out.p': '', 'hx.h_out.q': '', 'hx.transfer.e': '', 'hx.transfer.f': '', 'hx.transfer.p': '', 'hx.transfer.q': ''}
+UNITS = {'T_ci': 'K', 'T_hi': 'K', 'hx.C_c': 'J/K', 'hx.C_eps': '1', 'hx.C_h': 'J/K', 'hx.C_min': 'W/K', 'hx.C_r': '1', 'hx.Cdot_c': 'W/K', 'hx.Cdot_h': 'W/K', 'hx.NTU': '1', 'hx.Q': 'W', 'hx.T_c0': 'K', 'hx.T_ci': 'K', 'hx.T_co': 'K', 'hx.T_h0': 'K', 'hx.T_hi': 'K', 'hx.T_ho': 'K', 'hx.UA': 'W/K', 'hx.b1.e': 'K', 'hx.b1.f': 'W', 'hx.b2.e': 'K', 'hx.b2.f': 'W', 'hx.b3.e': 'K', 'hx.b3.f': 'W', 'hx.b4.e': 'K', 'hx.b4.f': 'W', 'hx.b5.e': 'K', 'hx.b5.f': 'W', 'hx.b6.e': 'K', 'hx.b6.f': 'W', 'hx.b7.e': 'K', 'hx.b7.f': 'W', 'hx.b8.e': 'K', 'hx.b8.f': 'W', 'hx.b9.e': 'K', 'hx.b9.f': 'W', 'hx.c_in.e': 'K', 'hx.c_in.f': 'W', 'hx.c_out.e': 'K', 'hx.c_out.f': 'W', 'hx.cp_c': 'J/kg/K', 'hx.cp_h': 'J/kg/K', 'hx.eps': '1', 'hx.fluid_c.e': 'K', 'hx.fluid_c.f': 'W', 'hx.fluid_c.q': 'N m', 'hx.fluid_h.e': 'K', 'hx.fluid_h.f': 'W', 'hx.fluid_h.q': 'N m', 'hx.h_in.e': 'K', 'hx.h_in.f': 'W', 'hx.h_out.e': 'K', 'hx.h_out.f': 'W', 'hx.mdot_c': 'N s/m', 'hx.mdot_h': 'N s/m', 'hx.transfer.e': 'K', 'hx.transfer.f': 'W', 'mdot_c': 'kg/s', 'mdot_h': 'kg/s'}
 SENSORS = {}
 
 

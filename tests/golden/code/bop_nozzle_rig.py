@@ -42,13 +42,13 @@ DISCRETE = ()
 DISCRETE_INITIAL = ()
 PARAMETERS = ('p_1', 'valve.A_v', 'valve.Rg', 'valve.gam', 'valve.cp', 'valve.psi_reg')
 PARAMETER_DEFAULTS = (200000.0, 1e-05, 287.0, 1.4, 1004.5, 1e-06)
-PARAMETER_UNITS = ('Pa', 'm^2', 'J/(kg*K)', '1', 'J/(kg*K)', '1')
+PARAMETER_UNITS = ('Pa', 'm^2', 'J/kg/K', '1', 'J/kg/K', '1')
 INPUT_DEFAULTS = (100000.0, 1.0)
 DISCRETE_UNITS = ()
 INPUT_UNITS = ('Pa', '1')
 ELEMENT_KINDS = {'src_1': 'Se', 'src_2': 'Se', 'valve.j_u': '0', 'valve.j_v': '1', 'valve.nozzle': 'MR', 'valve.j_d': '0'}
 BOND_NAMES = ('b1', 'b2', 'valve.b_u', 'valve.b2', 'valve.b_d')
-UNITS = {'b1.e': 'Pa', 'b1.f': 'm^3/s', 'b2.e': 'Pa', 'b2.f': 'm^3/s', 'src_1.e': 'Pa', 'src_1.f': 'm^3/s', 'src_1.p': 'Pa*s', 'src_1.q': 'm^3', 'src_2.e': 'Pa', 'src_2.f': 'm^3/s', 'src_2.p': 'Pa*s', 'src_2.q': 'm^3', 'valve.b2.e': 'Pa', 'valve.b2.f': 'm^3/s', 'valve.b_d.e': 'Pa', 'valve.b_d.f': 'm^3/s', 'valve.b_u.e': 'Pa', 'valve.b_u.f': 'm^3/s', 'valve.nozzle.e': 'Pa', 'valve.nozzle.f': 'm^3/s', 'valve.nozzle.p': 'Pa*s', 'valve.nozzle.q': 'm^3'}
+UNITS = {'b1.e': 'Pa', 'b1.f': 'kg K^(1/2)/s', 'b2.e': 'Pa', 'b2.f': 'kg K^(1/2)/s', 'm_passed': 'kg K^(1/2)', 'p_1': 'Pa', 'p_2': 'Pa', 'src_1.e': 'Pa', 'src_1.f': 'kg K^(1/2)/s', 'src_2.e': 'Pa', 'src_2.f': 'kg K^(1/2)/s', 'valve.A_v': 'm^2', 'valve.H_dot': 'J/K^(1/2)/s', 'valve.P_cr': '1', 'valve.P_r': '1', 'valve.Rg': 'J/kg/K', 'valve.T_1': '1', 'valve.T_2': '1', 'valve.T_u': '1', 'valve.b2.e': 'Pa', 'valve.b2.f': 'kg K^(1/2)/s', 'valve.b_d.e': 'Pa', 'valve.b_d.f': 'kg K^(1/2)/s', 'valve.b_u.e': 'Pa', 'valve.b_u.f': 'kg K^(1/2)/s', 'valve.choked': '1', 'valve.cp': 'J/kg/K', 'valve.fwd': '1', 'valve.gam': '1', 'valve.mdot': 'kg K^(1/2)/s', 'valve.nozzle.e': 'Pa', 'valve.nozzle.f': 'kg K^(1/2)/s', 'valve.nozzle.q': 'kg K^(1/2)', 'valve.p_1': 'Pa', 'valve.p_2': 'Pa', 'valve.p_d': 'Pa', 'valve.p_u': 'Pa', 'valve.psi': '1', 'valve.psi_reg': '1', 'valve.x_v': '1', 'x_v': '1'}
 SENSORS = {}
 
 
