@@ -40,6 +40,10 @@ _SYMBOLS = {"ohm": "ohm", "degree": "degree", "liter": "L", "percent": "percent"
 _SAFE = re.compile(r"[A-Za-z0-9_ .*/^()%+\-]*")
 _NUMBER = re.compile(r"(?<![A-Za-z_])[0-9]+(?:\.[0-9]+)?")
 _JUXTAPOSED = re.compile(r"(?<=[A-Za-z])(-?[0-9]+)(?![0-9.])")   # UDUNITS "m2", "s-1"
+# a power of a power of numbers (10**10**10) is a huge integer pint would compute: every
+# exponent is small, their tower is not; a number as the base of a power is refused likewise
+_POWER_TOWER = re.compile(r"(\*\*|\^)[\s(+\-]*[0-9./]+[\s)]*(\*\*|\^)")
+_NUMBER_BASE = re.compile(r"(?<![A-Za-z_0-9.])[0-9.]+[\s)]*(\*\*|\^)")
 
 
 class UnitTextError(ValueError):
@@ -112,6 +116,9 @@ def parse_unit(text: str):
                             "kg*m^2, J/(mol*K))")
     s = s.replace("%", "percent")
     s = _JUXTAPOSED.sub(r"**\1", s)
+    if _POWER_TOWER.search(s) or _NUMBER_BASE.search(s):
+        raise UnitTextError("a power of a power, or a power of a number, cannot appear in a unit "
+                            "(write m^2, s^-1, kg*m^2)")
     for m in _NUMBER.finditer(s):
         try:
             big = abs(Fraction(m.group())) > MAX_EXPONENT

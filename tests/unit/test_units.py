@@ -39,7 +39,10 @@ def test_unknown_units_are_refused_with_a_suggestion(text, suggestion):
 
 
 @pytest.mark.parametrize("text", ["m**99999999", "km^1000", "m^13", "__import__('os')", "m; import os",
-                                  "exp(1)", "", " ", "x" * 200, "kdegree", "N\u00b7m", "lambda: 0"])
+                                  "exp(1)", "", " ", "x" * 200, "kdegree", "N\u00b7m", "lambda: 0",
+                                  # towers of small exponents: 10**10**10 would be computed by pint (found
+                                  # by the mutation property test, which hung on it)
+                                  "10**10**10", "m**2**3", "10^(10)^10", "(10**10)**10", "10^3"])
 def test_unsafe_or_malformed_unit_text_is_refused(text):
     with pytest.raises(UnitTextError):
         parse_unit(text)
