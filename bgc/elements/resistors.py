@@ -23,6 +23,9 @@ def _port_power(ctx):
 
 def _rs_relations(ctx):
     """RS: a resistor whose dissipated power leaves as entropy flow Ṡ = P/T at its heat port."""
+    # a nonlinear law names the power port's variables as the own `f`/`e` (X.f, X.e); RS
+    # is a two-port, so they are X.port.f and X.port.e
+    ctx.law = ctx.law.xreplace({ctx.own("f"): ctx.f("port"), ctx.own("e"): ctx.e("port")})
     _r_relations(ctx)
     ctx.assign(ctx.f("heat"), ctx.e("port") * ctx.f("port") / ctx.e("heat"))
 
