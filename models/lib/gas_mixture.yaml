@@ -34,6 +34,9 @@
 # Maxwell relations (∂T/∂V = −∂p/∂S, …) hold exactly; bgc computes the stored energy
 # by integrating the efforts, and U is homogeneous of degree one, so that it is
 # U = TS − pV + μ1 m1 + μ2 m2 (Euler).
+# The logarithms are written ln(x²)/2: the same function and derivatives for x > 0, but
+# defined at every nonzero state, so that a solver's trial step or a test at random states
+# (negative masses) meets no math domain error (as models/thermochemistry/reaction.yaml).
 # The species data are inputs (bind them to a gas_species instance's signals); the
 # defaults are H2 (1) and H2O (2) at 1073.15 K from gas_species.yaml.
 bgc: 1
@@ -63,8 +66,8 @@ signals:
   w1: {type: function, expr: "gas.m1.q/(gas.m1.q + gas.m2.q)", description: "mass fraction of species 1"}
 elements:
   gas: {type: CF, ports: [V, S, m1, m2],
-        effort: {S: "T_r*exp((q_S - q_m1*(s1 - R1*log(q_m1*R1*T_r/(q_V*p_r))) - q_m2*(s2 - R2*log(q_m2*R2*T_r/(q_V*p_r))))/(q_m1*cv1 + q_m2*cv2))",
-                 V: "-(q_m1*R1 + q_m2*R2)*T_r*exp((q_S - q_m1*(s1 - R1*log(q_m1*R1*T_r/(q_V*p_r))) - q_m2*(s2 - R2*log(q_m2*R2*T_r/(q_V*p_r))))/(q_m1*cv1 + q_m2*cv2))/q_V",
-                 m1: "h1 + (cv1 + R1)*(T_r*exp((q_S - q_m1*(s1 - R1*log(q_m1*R1*T_r/(q_V*p_r))) - q_m2*(s2 - R2*log(q_m2*R2*T_r/(q_V*p_r))))/(q_m1*cv1 + q_m2*cv2)) - T_r) - T_r*exp((q_S - q_m1*(s1 - R1*log(q_m1*R1*T_r/(q_V*p_r))) - q_m2*(s2 - R2*log(q_m2*R2*T_r/(q_V*p_r))))/(q_m1*cv1 + q_m2*cv2))*(s1 + cv1*(q_S - q_m1*(s1 - R1*log(q_m1*R1*T_r/(q_V*p_r))) - q_m2*(s2 - R2*log(q_m2*R2*T_r/(q_V*p_r))))/(q_m1*cv1 + q_m2*cv2) - R1*log(q_m1*R1*T_r/(q_V*p_r)))",
-                 m2: "h2 + (cv2 + R2)*(T_r*exp((q_S - q_m1*(s1 - R1*log(q_m1*R1*T_r/(q_V*p_r))) - q_m2*(s2 - R2*log(q_m2*R2*T_r/(q_V*p_r))))/(q_m1*cv1 + q_m2*cv2)) - T_r) - T_r*exp((q_S - q_m1*(s1 - R1*log(q_m1*R1*T_r/(q_V*p_r))) - q_m2*(s2 - R2*log(q_m2*R2*T_r/(q_V*p_r))))/(q_m1*cv1 + q_m2*cv2))*(s2 + cv2*(q_S - q_m1*(s1 - R1*log(q_m1*R1*T_r/(q_V*p_r))) - q_m2*(s2 - R2*log(q_m2*R2*T_r/(q_V*p_r))))/(q_m1*cv1 + q_m2*cv2) - R2*log(q_m2*R2*T_r/(q_V*p_r)))"},
+        effort: {S: "T_r*exp((q_S - q_m1*(s1 - R1*log((q_m1*R1*T_r/(q_V*p_r))**2)/2) - q_m2*(s2 - R2*log((q_m2*R2*T_r/(q_V*p_r))**2)/2))/(q_m1*cv1 + q_m2*cv2))",
+                 V: "-(q_m1*R1 + q_m2*R2)*T_r*exp((q_S - q_m1*(s1 - R1*log((q_m1*R1*T_r/(q_V*p_r))**2)/2) - q_m2*(s2 - R2*log((q_m2*R2*T_r/(q_V*p_r))**2)/2))/(q_m1*cv1 + q_m2*cv2))/q_V",
+                 m1: "h1 + (cv1 + R1)*(T_r*exp((q_S - q_m1*(s1 - R1*log((q_m1*R1*T_r/(q_V*p_r))**2)/2) - q_m2*(s2 - R2*log((q_m2*R2*T_r/(q_V*p_r))**2)/2))/(q_m1*cv1 + q_m2*cv2)) - T_r) - T_r*exp((q_S - q_m1*(s1 - R1*log((q_m1*R1*T_r/(q_V*p_r))**2)/2) - q_m2*(s2 - R2*log((q_m2*R2*T_r/(q_V*p_r))**2)/2))/(q_m1*cv1 + q_m2*cv2))*(s1 + cv1*(q_S - q_m1*(s1 - R1*log((q_m1*R1*T_r/(q_V*p_r))**2)/2) - q_m2*(s2 - R2*log((q_m2*R2*T_r/(q_V*p_r))**2)/2))/(q_m1*cv1 + q_m2*cv2) - R1*log((q_m1*R1*T_r/(q_V*p_r))**2)/2)",
+                 m2: "h2 + (cv2 + R2)*(T_r*exp((q_S - q_m1*(s1 - R1*log((q_m1*R1*T_r/(q_V*p_r))**2)/2) - q_m2*(s2 - R2*log((q_m2*R2*T_r/(q_V*p_r))**2)/2))/(q_m1*cv1 + q_m2*cv2)) - T_r) - T_r*exp((q_S - q_m1*(s1 - R1*log((q_m1*R1*T_r/(q_V*p_r))**2)/2) - q_m2*(s2 - R2*log((q_m2*R2*T_r/(q_V*p_r))**2)/2))/(q_m1*cv1 + q_m2*cv2))*(s2 + cv2*(q_S - q_m1*(s1 - R1*log((q_m1*R1*T_r/(q_V*p_r))**2)/2) - q_m2*(s2 - R2*log((q_m2*R2*T_r/(q_V*p_r))**2)/2))/(q_m1*cv1 + q_m2*cv2) - R2*log((q_m2*R2*T_r/(q_V*p_r))**2)/2)"},
         description: "two-species ideal-gas mixture: T, −p, μ1, μ2 from V, S, m1, m2 (Eq. 6.118–6.120)"}

@@ -26,6 +26,10 @@ IDS = [f.relative_to(MODELS).as_posix() for f in MODEL_FILES]
 # Known, not hidden: strict xfails, so a fix shows; readable LaTeX (intermediate symbols,
 # line breaks) is the open work that removes them.
 TOO_WIDE_FOR_TEX = {"driveline/psd_rig.yaml"}
+# Models whose printed laws of the gas-convection field (models/lib/gas_convection.yaml,
+# its signals written out in every flow) make one line longer than TeX's input buffer
+# (200 000 characters): the same open work.
+TOO_LONG_FOR_TEX = {"fuelcell/sofc_cell.yaml", "thermofluid/gas_mixing_rig.yaml"}
 QUARTER_CAR = MODELS / "quarter_car.yaml"
 PDFLATEX = shutil.which("pdflatex")
 needs_pdflatex = pytest.mark.skipif(PDFLATEX is None, reason="pdflatex is not installed")
@@ -115,8 +119,8 @@ def test_latex_document_and_fragment(path):
 
 @needs_pdflatex
 @pytest.mark.parametrize("path", [pytest.param(f, marks=pytest.mark.xfail(
-    strict=True, reason="too wide for TeX: unsimplified derivative-causality solution"))
-    if i in TOO_WIDE_FOR_TEX else f for f, i in zip(MODEL_FILES, IDS)], ids=IDS)
+    strict=True, reason="too wide or too long for TeX: expressions printed unsimplified"))
+    if i in TOO_WIDE_FOR_TEX | TOO_LONG_FOR_TEX else f for f, i in zip(MODEL_FILES, IDS)], ids=IDS)
 def test_latex_document_compiles(path, tmp_path):
     _pdflatex(render_equations(_se(path), "latex"), tmp_path, path.stem)
 
