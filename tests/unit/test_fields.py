@@ -190,6 +190,37 @@ record: [states, energies]
     assert thermal[-1] - thermal[0] == pytest.approx(50.0, rel=1e-7)
 
 
+@pytest.mark.parametrize("law", ['effort: "c*f + d*f**3"', 'flow: "e/c"'])
+def test_rs_nonlinear_law_names_the_power_port(tmp_path, law):
+    # an RS law in `effort:`/`flow:` form uses the own f/e, which for this two-port are the
+    # variables of its power port: the brake of the test above with a cubic (or linear,
+    # inverted) law still turns all the kinetic energy into heat
+    model = f"""bgc: 1
+model: rsn
+parameters: {{m: 1, c: 2, d: 0.5, Cth: 100, T0: 300}}
+elements:
+  mass: {{type: I, mass: m}}
+  j: {{type: "1"}}
+  fric: {{type: RS, {law}}}
+  jt: {{type: "0"}}
+  heat_cap: {{type: C, effort: "T0*exp(q/Cth)"}}
+bonds: [j -> mass, j -> fric.port, fric.heat -> jt, jt -> heat_cap]
+"""
+    res = _run(tmp_path, model, """bgc: 1
+scenario: s
+model: MODEL
+initial: {mass.p: 10}
+time: {end: 5, dt: 0.01}
+solver: {method: Radau, rtol: 1.0e-10, atol: 1.0e-12}
+record: [states, efforts, flows, energies]
+""", name="rsn")
+    v, F = res.signal("fric.port.f").values, res.signal("fric.port.e").values
+    want = 2 * v + 0.5 * v**3 if law.startswith("effort") else 2 * v
+    assert np.allclose(F, want, rtol=1e-12, atol=1e-12)
+    thermal = res.signal("energy.heat_cap").values
+    assert thermal[-1] - thermal[0] == pytest.approx(50.0, rel=1e-6)
+
+
 def test_pseudo_part_is_left_out_of_the_audit(tmp_path):
     # the same brake with a pseudo thermal side (temperature and heat flow): the heat leaving
     # the mechanical part through the RS is counted as dissipated, the pseudo part not at all
