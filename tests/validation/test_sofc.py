@@ -259,3 +259,39 @@ def test_current_step_response(run_scenario):
     assert g("V_cell")[after] < g("V_cell")[before] - 0.02
     assert g("FU")[-1] > g("FU")[before] + 0.05
     assert np.max(np.abs(g("dp_an_ca"))) < 1000.0
+
+
+def test_static_characteristics_have_the_shapes_the_chapter_describes(tmp_path):
+    """§9.5.4 (Figs. 6.99–6.100, lost): V_r falls with FU and rises with pressure; at 1073 K,
+    1 bar, undepleted air and FU 0.03 the ohmic and activation losses are the major ones,
+    the concentration loss the smallest, and the voltage reaches zero well before
+    i_L = 10 A/cm². Open-circuit voltage by hand: −ΔfG°/(2F) at 1073.15 K from the JANAF
+    interpolation, 188.525 kJ/mol → 0.9770 V, plus (RT/2F) ln(x_H2 x_O2^½/x_H2O) with
+    x_H2 = 0.97·0.97 = 0.9409: 0.046238·ln(7.296) = 0.0919 V → 1.0689 V (tolerance 1 mV:
+    NASA-7 against JANAF and the interpolation, 0.3 mV, and the rounding of the hand values)."""
+    import csv
+    import importlib.util
+    from tests.validation.conftest import MODELS
+    spec = importlib.util.spec_from_file_location("sofc_static_curves", MODELS / "fuelcell" / "sofc_static_curves.py")
+    script = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(script)
+    assert script.main(["-o", str(tmp_path)]) == 0
+    rows = [tuple(map(float, r)) for r in list(csv.reader(open(tmp_path / "sofc_nernst_fu.csv")))[1:]]
+    by_p = {}
+    for p, fu, v in rows:
+        by_p.setdefault(p, []).append((fu, v))
+    for p, curve in by_p.items():
+        v = np.array([c[1] for c in curve])
+        assert np.all(np.diff(v) < 0), p
+    ps = sorted(by_p)
+    for lo, hi in zip(ps, ps[1:]):
+        assert all(b[1] > a[1] for a, b in zip(by_p[lo], by_p[hi]))
+    pol = np.array([list(map(float, r)) for r in list(csv.reader(open(tmp_path / "sofc_polarisation.csv")))[1:]])
+    j, V, act_an, act_ca, ohm, conc = pol[:, 0], pol[:, 2], pol[:, 3], pol[:, 4], pol[:, 5], pol[:, 6]
+    x_H = 0.97 * 0.97
+    ocv = 0.9769 + RG * T_REF / (2 * F) * math.log(x_H * math.sqrt(0.21) / (1 - x_H))
+    assert V[0] == pytest.approx(ocv, abs=1e-3)
+    k = j > 0.2
+    assert np.all(conc[k] < act_an[k]) and np.all(conc[k] < ohm[k]) and np.all(conc[k] < act_ca[k])
+    j_zero = j[np.argmax(V <= 0)]
+    assert 0.8 < j_zero < 0.2 * I_L
