@@ -63,6 +63,8 @@
 # convection and heat-transfer fields receive efforts from the 0-junctions; no
 # algebraic loop (bgc check).
 #
+# Reservoirs are given by their partial pressures (positive whatever the parameter values).
+#
 # Numbers (the chapter refers to [70–72] for them). Cell 10 cm × 10 cm (the IEA
 # benchmark cell of Achenbach 1994), humidified hydrogen (97 % H2, 3 % H2O: kept so that
 # μ_W of the fuel is finite) and air, design point 30 A (0.3 A/cm²) with FU = 0.8 and
@@ -97,17 +99,17 @@ parameters:
   V_an:   {value: 5.0e-6, unit: m^3, description: anode channel volume, source: "chosen: 100 cm² x 1 mm channels, half open"}
   V_ca:   {value: 5.0e-6, unit: m^3, description: cathode channel volume, source: "chosen: 100 cm² x 1 mm channels, half open"}
   T_fs:   {value: 1073.15, unit: K, description: fuel supply temperature, source: "chosen: preheated fuel at the operating temperature (§9.5.4: 1,073 K)"}
-  p_fs:   {value: 1.05e5, unit: Pa, description: fuel supply pressure, source: "chosen: slightly above atmospheric (§9.5.4)"}
-  x_H_fs: {value: 0.97, unit: "1", description: H2 mole fraction of the fuel, source: "chosen: 3 % humidified hydrogen, usual in SOFC tests"}
+  pH_fs:  {value: 1.0185e5, unit: Pa, description: H2 partial pressure of the fuel supply, source: "chosen: 1.05 bar (slightly above atmospheric, §9.5.4) of 3 % humidified hydrogen, usual in SOFC tests: 0.97 x 1.05 bar"}
+  pW_fs:  {value: 0.0315e5, unit: Pa, description: H2O partial pressure of the fuel supply, source: "0.03 x 1.05 bar"}
   T_fx:   {value: 1073.15, unit: K, description: anode exhaust temperature, source: "chosen (matters only on reverse flow)"}
-  p_fx:   {value: 1.0e5, unit: Pa, description: anode exhaust pressure, source: "atmospheric"}
-  x_H_fx: {value: 0.194, unit: "1", description: H2 mole fraction of the anode exhaust, source: "design outlet composition at FU = 0.8: 0.97 (1 − 0.8)"}
+  pH_fx:  {value: 0.194e5, unit: Pa, description: H2 partial pressure of the anode exhaust, source: "1 bar (atmospheric) with the design outlet composition at FU = 0.8: x_H2 = 0.97 (1 − 0.8)"}
+  pW_fx:  {value: 0.806e5, unit: Pa, description: H2O partial pressure of the anode exhaust, source: "1 bar x (1 − 0.194)"}
   T_as:   {value: 873.15, unit: K, description: air supply temperature, source: "chosen: air 200 K below the cell cools it (the usual SOFC thermal management)"}
-  p_as:   {value: 1.05e5, unit: Pa, description: air supply pressure, source: "chosen: slightly above atmospheric"}
-  x_O_as: {value: 0.21, unit: "1", description: O2 mole fraction of air, source: "dry air, O2/N2 only (Ar counted as N2)"}
+  pO_as:  {value: 0.2205e5, unit: Pa, description: O2 partial pressure of the air supply, source: "1.05 bar (slightly above atmospheric) of dry air, x_O2 = 0.21 (Ar counted as N2)"}
+  pN_as:  {value: 0.8295e5, unit: Pa, description: N2 partial pressure of the air supply, source: "0.79 x 1.05 bar"}
   T_ax:   {value: 1073.15, unit: K, description: cathode exhaust temperature, source: "chosen (matters only on reverse flow)"}
-  p_ax:   {value: 1.0e5, unit: Pa, description: cathode exhaust pressure, source: "atmospheric"}
-  x_O_ax: {value: 0.1887, unit: "1", description: O2 mole fraction of the cathode exhaust, source: "design outlet composition at OU = 0.125"}
+  pO_ax:  {value: 0.1887e5, unit: Pa, description: O2 partial pressure of the cathode exhaust, source: "1 bar with the design outlet composition at OU = 0.125: x_O2 = 0.1887"}
+  pN_ax:  {value: 0.8113e5, unit: Pa, description: N2 partial pressure of the cathode exhaust, source: "1 bar x (1 − 0.1887)"}
   K_ai:   {value: 1.6668e-10, unit: kg/(s*Pa), description: anode inlet nozzle coefficient, source: "design: 5.000e-7 kg/s (FU 0.8 at 30 A) over 3 kPa"}
   K_ao:   {value: 1.4937e-9, unit: kg/(s*Pa), description: anode outlet nozzle coefficient, source: "design: 2.987e-6 kg/s over 2 kPa"}
   K_ci:   {value: 2.8477e-8, unit: kg/(s*Pa), description: cathode inlet nozzle coefficient, source: "design: 8.543e-5 kg/s (OU 0.125 at 30 A) over 3 kPa"}
@@ -129,21 +131,21 @@ inputs:
   x_co:   {default: 1.0, unit: "1", description: cathode outlet valve position}
 
 signals:
-  mu_fs_H2: {type: function, expr: "sp.h_H2 + sp.cp_H2*(T_fs - sp.T_ref) - T_fs*(sp.s_H2 + sp.cp_H2*log(T_fs/sp.T_ref) - sp.R_H2*log(p_fs*x_H_fs/sp.p_ref))",
+  mu_fs_H2: {type: function, expr: "sp.h_H2 + sp.cp_H2*(T_fs - sp.T_ref) - T_fs*(sp.s_H2 + sp.cp_H2*log(T_fs/sp.T_ref) - sp.R_H2*log(pH_fs/sp.p_ref))",
      description: "chemical potential of H2 in the fuel supply reservoir (Eq. 6.120, constant c_p) [J/kg]"}
-  mu_fs_H2O: {type: function, expr: "sp.h_H2O + sp.cp_H2O*(T_fs - sp.T_ref) - T_fs*(sp.s_H2O + sp.cp_H2O*log(T_fs/sp.T_ref) - sp.R_H2O*log(p_fs*(1 - x_H_fs)/sp.p_ref))",
+  mu_fs_H2O: {type: function, expr: "sp.h_H2O + sp.cp_H2O*(T_fs - sp.T_ref) - T_fs*(sp.s_H2O + sp.cp_H2O*log(T_fs/sp.T_ref) - sp.R_H2O*log(pW_fs/sp.p_ref))",
      description: "chemical potential of H2O in the fuel supply reservoir (Eq. 6.120, constant c_p) [J/kg]"}
-  mu_fx_H2: {type: function, expr: "sp.h_H2 + sp.cp_H2*(T_fx - sp.T_ref) - T_fx*(sp.s_H2 + sp.cp_H2*log(T_fx/sp.T_ref) - sp.R_H2*log(p_fx*x_H_fx/sp.p_ref))",
+  mu_fx_H2: {type: function, expr: "sp.h_H2 + sp.cp_H2*(T_fx - sp.T_ref) - T_fx*(sp.s_H2 + sp.cp_H2*log(T_fx/sp.T_ref) - sp.R_H2*log(pH_fx/sp.p_ref))",
      description: "chemical potential of H2 in the anode exhaust reservoir (Eq. 6.120, constant c_p) [J/kg]"}
-  mu_fx_H2O: {type: function, expr: "sp.h_H2O + sp.cp_H2O*(T_fx - sp.T_ref) - T_fx*(sp.s_H2O + sp.cp_H2O*log(T_fx/sp.T_ref) - sp.R_H2O*log(p_fx*(1 - x_H_fx)/sp.p_ref))",
+  mu_fx_H2O: {type: function, expr: "sp.h_H2O + sp.cp_H2O*(T_fx - sp.T_ref) - T_fx*(sp.s_H2O + sp.cp_H2O*log(T_fx/sp.T_ref) - sp.R_H2O*log(pW_fx/sp.p_ref))",
      description: "chemical potential of H2O in the anode exhaust reservoir (Eq. 6.120, constant c_p) [J/kg]"}
-  mu_as_O2: {type: function, expr: "sp.h_O2 + sp.cp_O2*(T_as - sp.T_ref) - T_as*(sp.s_O2 + sp.cp_O2*log(T_as/sp.T_ref) - sp.R_O2*log(p_as*x_O_as/sp.p_ref))",
+  mu_as_O2: {type: function, expr: "sp.h_O2 + sp.cp_O2*(T_as - sp.T_ref) - T_as*(sp.s_O2 + sp.cp_O2*log(T_as/sp.T_ref) - sp.R_O2*log(pO_as/sp.p_ref))",
      description: "chemical potential of O2 in the air supply reservoir (Eq. 6.120, constant c_p) [J/kg]"}
-  mu_as_N2: {type: function, expr: "sp.h_N2 + sp.cp_N2*(T_as - sp.T_ref) - T_as*(sp.s_N2 + sp.cp_N2*log(T_as/sp.T_ref) - sp.R_N2*log(p_as*(1 - x_O_as)/sp.p_ref))",
+  mu_as_N2: {type: function, expr: "sp.h_N2 + sp.cp_N2*(T_as - sp.T_ref) - T_as*(sp.s_N2 + sp.cp_N2*log(T_as/sp.T_ref) - sp.R_N2*log(pN_as/sp.p_ref))",
      description: "chemical potential of N2 in the air supply reservoir (Eq. 6.120, constant c_p) [J/kg]"}
-  mu_ax_O2: {type: function, expr: "sp.h_O2 + sp.cp_O2*(T_ax - sp.T_ref) - T_ax*(sp.s_O2 + sp.cp_O2*log(T_ax/sp.T_ref) - sp.R_O2*log(p_ax*x_O_ax/sp.p_ref))",
+  mu_ax_O2: {type: function, expr: "sp.h_O2 + sp.cp_O2*(T_ax - sp.T_ref) - T_ax*(sp.s_O2 + sp.cp_O2*log(T_ax/sp.T_ref) - sp.R_O2*log(pO_ax/sp.p_ref))",
      description: "chemical potential of O2 in the cathode exhaust reservoir (Eq. 6.120, constant c_p) [J/kg]"}
-  mu_ax_N2: {type: function, expr: "sp.h_N2 + sp.cp_N2*(T_ax - sp.T_ref) - T_ax*(sp.s_N2 + sp.cp_N2*log(T_ax/sp.T_ref) - sp.R_N2*log(p_ax*(1 - x_O_ax)/sp.p_ref))",
+  mu_ax_N2: {type: function, expr: "sp.h_N2 + sp.cp_N2*(T_ax - sp.T_ref) - T_ax*(sp.s_N2 + sp.cp_N2*log(T_ax/sp.T_ref) - sp.R_N2*log(pN_ax/sp.p_ref))",
      description: "chemical potential of N2 in the cathode exhaust reservoir (Eq. 6.120, constant c_p) [J/kg]"}
   i_cell:   {type: function, expr: "tf_e.out.f", description: "cell current i = n_e F ξ̇ (Eq. 6.134) [A]"}
   j_cell:   {type: function, expr: "i_cell/A_cm2", description: "current density [A/cm²]"}
