@@ -1,8 +1,11 @@
 # yaml-language-server: $schema=../../schemas/bgc-scenario.schema.json
 # A load step 30 A → 33 A at t = 5 s from the design point with the valves fixed: the
-# cell voltage drops at once (overvoltage), the channel compositions follow within a
-# fraction of a second (FU rises from 0.80 to about 0.88: the fuel flow hardly changes; a step to 40 A would need more fuel than the fixed valve passes, FU > 1, and the anode would run out of hydrogen),
-# and the temperatures rise over minutes.
+# cell voltage drops at once (overvoltage, 27 mV), the channel compositions follow within
+# a fraction of a second (FU rises from 0.80 to 0.93: the water-richer anode gas builds up
+# about 150 Pa, which cuts the fuel inflow), and the temperatures rise over the 3000 s.
+# A step to 40 A would need more fuel than the fixed valve passes (FU > 1): the anode would
+# run out of hydrogen and the run stops there. Feedforward valve control is not part of
+# this model.
 bgc: 1
 scenario: sofc_cell_current_step
 model: sofc_cell.yaml
