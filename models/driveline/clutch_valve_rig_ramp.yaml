@@ -10,5 +10,5 @@ inputs:
   duty: {type: ramp, start: 0.1, slope: 1.0, initial: 0.2, stop: 0.7}
   valve.P_line: 1.0e6
 time: {end: 0.8, dt: 0.0001}
-solver: {method: Radau, rtol: 1.0e-7, atol: 1.0e-16, max_step: 0.0002}
+solver: {method: Radau, rtol: 1.0e-6, atol: 1.0e-16, max_step: 0.0002}
 record: [states, efforts, flows, powers, energies, inputs, signals]
