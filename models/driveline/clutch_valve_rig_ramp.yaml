@@ -9,6 +9,8 @@ description: Duty-cycle ramp 0.2 -> 0.8 over 0.6 s from t = 0.1 s; line pressure
 inputs:
   duty: {type: ramp, start: 0.1, slope: 1.0, initial: 0.2, stop: 0.7}
   valve.P_line: 1.0e6
+initial:
+  valve.pack.q: "-valve.F_r0/valve.k_stop"     # piston at rest on its stop under the return spring's preload
 time: {end: 0.8, dt: 0.0001}
 solver: {method: Radau, rtol: 1.0e-6, atol: 1.0e-16, max_step: 0.0002}
 record: [states, efforts, flows, powers, energies, inputs, signals]

@@ -9,6 +9,8 @@ description: Duty-cycle steps 0.3 -> 0.5 -> 0.7 at 0.25 s and 0.5 s; line pressu
 inputs:
   duty: {type: expression, expr: "if_(t < 0.25, 0.3, if_(t < 0.5, 0.5, 0.7))"}
   valve.P_line: 1.0e6
+initial:
+  valve.pack.q: "-valve.F_r0/valve.k_stop"     # piston at rest on its stop under the return spring's preload
 time: {end: 0.75, dt: 0.0001}
 solver: {method: Radau, rtol: 1.0e-6, atol: 1.0e-16, max_step: 0.0002}
 record: [states, efforts, flows, powers, energies, inputs, signals]

@@ -48,12 +48,25 @@
 # Line and clutch cavity. The pipe carries the oil's inertance I_l = ρ·L/A and its laminar
 # resistance R_l = 128·μ·L/(π·d⁴) (Hagen-Poiseuille); the cavity has the oil compliance
 # C_cl = V_cl/β and a laminar seal leakage R_leak to the sump. The piston (area A_p, TF
-# 1/A_p) moves its mass against the clutch pack's effective stiffness k_c (return spring
-# and pack in series with the plates, taken linear over the engaged range) with damping b_c:
-# the clamp force on the friction plates is the pack force N = k_c·x_c (signal N_clamp),
-# A_p·p_cl in steady state. The line resonance: the cavity is stiffened by the piston, whose
-# mass is negligible at these frequencies (m_c/A_p² ≪ I_l), so the oil column sees the
-# compliance C_cl + A_p²/k_c and rings at ω ≈ 1/sqrt(I_l·(C_cl + A_p²/k_c)).
+# 1/A_p) moves its mass with damping b_c against the return spring (preload F_r0, rate k_r)
+# and, once it has closed the pack clearance x_0, against the clutch pack's effective
+# stiffness k_c (plates and separator springs, linear over the engaged range). The pack
+# only pushes: its force is k_c·max(x_c − x_0, 0), the clamp force N on the friction
+# plates (signal N_clamp), A_p·p_cl − F_r0 − k_r·x_c in steady state. A stiff stop k_stop
+# holds the fully retracted piston at x_c = 0. So the clutch fills (the clearance volume
+# A_p·x_0 at the kiss-point pressure F_r0/A_p) before it transmits torque, and on release
+# the piston backs off the pack on its soft return spring instead of pulling the cavity
+# below vapour pressure. Cavitation is represented simply: below the cavitation pressure
+# p_vap (air release, 0.2 bar absolute) the cavity's compliance is k_vap times larger (a
+# gas cavity that grows at nearly constant pressure; continuous, an energy-storing C), which
+# bounds the water hammer when the piston reaches its stop with the oil column still moving
+# out: in the upshift of models/driveline/dog_shift_driveline.yaml the cavity reaches −1.08
+# bar gauge for a few ms (the soft branch bounds the undershoot, it does not clip it at the
+# cavitation pressure; a stiffer contrast k_vap = 1e4 gives −1.02 bar but a run 25 times
+# slower). The line resonance with the
+# pack engaged: the cavity is stiffened by the piston, whose mass is negligible at these
+# frequencies (m_c/A_p² ≪ I_l), so the oil column sees the compliance
+# C_cl + A_p²/(k_c + k_r) and rings at ω ≈ 1/sqrt(I_l·(C_cl + A_p²/(k_c + k_r))).
 #
 # Values. None are in the chapter. Oil: automatic-transmission fluid at about 80 °C,
 # ρ = 850 kg/m³, ν ≈ 7 mm²/s (μ = 6e-3 Pa·s), effective bulk modulus 1.0e9 Pa (Merritt
@@ -102,9 +115,15 @@ parameters:
   I_l:    {value: 1.503e7, unit: kg/m^4, description: "line inertance rho L/A (0.5 m of 6 mm bore)", source: "rho·L/(pi d^2/4) with L = 0.5 m, d = 6 mm"}
   R_l:    {value: 9.42e7, unit: Pa*s/m^3, description: "line laminar resistance 128 mu L/(pi d^4)", source: "Hagen-Poiseuille with mu = 6e-3 Pa*s, L = 0.5 m, d = 6 mm"}
   R_leak: {value: 1.2e12, unit: Pa*s/m^3, description: clutch piston seal leakage (laminar), source: "estimate: 0.05 l/min at 10 bar"}
+  p_vap:  {value: -0.8e5, unit: Pa, description: "cavitation pressure, gauge (0.2 bar absolute)", source: "estimate: dissolved air comes out of mineral oil (gaseous cavitation) well above its vapour pressure of about 1 kPa (Merritt 1967 sect. 2.3)"}
+  k_vap:  {value: 1000.0, unit: "1", description: "compliance ratio of the cavitated cavity to the oil-filled one", source: "modelling choice: a gas/vapour cavity grows at nearly constant pressure; 1e4 makes the equations much stiffer for little change"}
   A_p:    {value: 0.01225, unit: m^2, description: "clutch piston area (annulus 100/160 mm)", source: "estimate: pi/4 (0.16^2 - 0.1^2) m^2"}
   m_c:    {value: 0.5, unit: kg, description: piston and pressure plate mass, source: "estimate"}
-  k_c:    {value: 2.0e7, unit: N/m, description: "clutch pack effective stiffness (return spring, plates, separator springs)", source: "estimate: 12 kN clamp force at 0.6 mm piston travel"}
+  k_c:    {value: 2.0e7, unit: N/m, description: "clutch pack effective stiffness (plates, separator springs), in contact", source: "estimate: 12 kN clamp force at 0.6 mm travel beyond the clearance"}
+  x_0:    {value: 0.0005, unit: m, description: "pack clearance (piston travel to the kiss point)", source: "estimate: 0.1-0.2 mm per friction face"}
+  F_r0:   {value: 600.0, unit: N, description: return spring preload at the retracted stop, source: "estimate: kiss-point pressure F_r0/A_p = 0.49 bar"}
+  k_r:    {value: 2.0e5, unit: N/m, description: return spring rate, source: "estimate: 100 N over the clearance"}
+  k_stop: {value: 1.0e8, unit: N/m, description: stiffness of the retracted-piston stop, source: "modelling choice: a stiff one-sided spring"}
   b_c:    {value: 6000.0, unit: N*s/m, description: piston and pack structural damping, source: "estimate: damping ratio about 0.95 of the piston on the pack"}
 inputs:
   u_coil: {unit: V, default: 0, description: "coil voltage: a PWM train 0/V_s, or its mean V_s·D"}
@@ -112,7 +131,7 @@ inputs:
 signals:
   x_p:     {type: saturation, input: "plunger_spring.q", min: 0, max: X_p, description: "plunger stroke, clipped to the pilot's travel [m]"}
   x_s:     {type: saturation, input: "spool_spring.q", min: 0, max: X_s, description: "spool stroke, clipped to the lands' travel [m]"}
-  N_clamp: {type: function, expr: "pack.e", description: "clamp force of the piston on the clutch plates [N]"}
+  N_clamp: {type: function, expr: "k_c*max(pack.q - x_0, 0)", description: "clamp force of the piston on the clutch plates [N]"}
   p_clutch: {type: function, expr: "cavity.e", description: "clutch cavity pressure [Pa]"}
 elements:
   coil_v:   {type: MSe, effort: u_coil, description: coil voltage (PWM driver)}
@@ -149,12 +168,14 @@ elements:
   pipe:     {type: I, inertia: I_l, description: "oil inertance of the line, rho L / A"}
   pipe_r:   {type: R, resistance: R_l, description: laminar line resistance}
   j_cl:     {type: "0", description: clutch cavity pressure p_cl}
-  cavity:   {type: C, compliance: V_cl/beta, description: clutch cavity oil compliance}
+  cavity:   {type: C, effort: "q*beta/V_cl + (1/k_vap - 1)*beta/V_cl*min(q - p_vap*V_cl/beta, 0)",
+             description: "clutch cavity oil compliance V_cl/beta, k_vap times softer below the vapour pressure (cavitation)"}
   leak:     {type: R, resistance: R_leak, description: piston seal leakage to the sump}
   piston_area: {type: TF, ratio: 1/A_p, description: "pressure on the piston: p = F/A_p, Q = A_p v"}
   j_xc:     {type: "1", description: piston velocity}
   piston:   {type: I, mass: m_c, description: piston and pressure plate}
-  pack:     {type: C, stiffness: k_c, description: "clutch pack stiffness (state: piston travel; effort: clamp force)"}
+  pack:     {type: C, effort: "F_r0 + k_r*q + k_c*max(q - x_0, 0) + k_stop*min(q, 0)",
+             description: "return spring, pack contact beyond the clearance and the retracted stop (state: piston travel x_c)"}
   pack_damper: {type: R, resistance: b_c, description: piston and pack damping}
 bonds:
   - coil_v -> j_i

@@ -100,17 +100,22 @@ def test_steady_pressures_match_orifice_bridges(step):
 
 
 def test_clamp_force_and_torque_follow_pressure(step):
-    """Settled: clamp force N = A_p·p_cl (piston at rest on the pack, to 1e-3: ripple); clutch
-    torque = n_f·μ_c·r_m·N at every output time (slip 100 rad/s ≫ w_c, tanh = 1 to 1e-80)."""
+    """Settled: the piston at rest, A_p·p_cl = return spring F_r0 + k_r·x_c + clamp force N,
+    and N = 0 below the kiss point (D = 0.3: 0.38 bar < F_r0/A_p = 0.49 bar), to 1e-3 of
+    A_p·P_line (ripple of the mean); clutch torque = n_f·μ_c·r_m·N at every output time (slip
+    100 rad/s ≫ w_c, tanh = 1 to 1e-80)."""
     p = params(step)
-    for _, a, b in LEVELS:
+    for duty, a, b in LEVELS:
         k = window(step, a, b)
-        np.testing.assert_allclose(sig(step, "valve.N_clamp")[k].mean(),
-                                   p("A_p") * sig(step, "valve.p_clutch")[k].mean(), rtol=1e-3)
+        x = sig(step, "valve.pack.q")[k].mean()
+        force = p("A_p") * sig(step, "valve.p_clutch")[k].mean() - p("F_r0") - p("k_r") * x
+        n = sig(step, "valve.N_clamp")[k].mean()
+        assert n == pytest.approx(max(force, 0.0), abs=1e-3 * p("A_p") * P_LINE)
+        assert (n > 0) == (duty > 0.4)
     T = sig(step, "clutch.e")
-    cap = p("n_f") * p("mu_c") * p("r_m") * np.maximum(sig(step, "valve.N_clamp"), 0)
+    cap = p("n_f") * p("mu_c") * p("r_m") * sig(step, "valve.N_clamp")
     np.testing.assert_allclose(T, cap, rtol=1e-12, atol=1e-9)
-    assert T.max() > 500.0      # 6 faces · 0.12 · 65 mm · A_p·9.6 bar ≈ 550 N·m
+    assert T.max() > 500.0      # 6 faces · 0.12 · 65 mm · (A_p·9.6 bar − 0.8 kN) ≈ 510 N·m
 
 
 def test_volume_balance(step):
@@ -136,7 +141,7 @@ def test_volume_balance(step):
     supplied = integral("valve.land_sup.f")
     main = supplied - integral("valve.land_vent.f") - integral("valve.leak.f")
     stored = change("valve.chamber.q") + change("valve.cavity.q") + p("A_p") * change("valve.pack.q")
-    assert stored > 1e-6              # the piston swept about 7 cm³ into the pack
+    assert stored > 1e-5              # the piston swept about 13 cm³ (clearance and pack)
     assert main == pytest.approx(stored, abs=1e-3 * supplied)
 
 
@@ -152,7 +157,7 @@ def test_pressure_and_torque_rise_with_duty_ramp(ramp):
     from below 0.02 to above 0.95 of P_line; the torque follows it."""
     t = ramp.time
     pcl, T = sig(ramp, "valve.p_clutch"), sig(ramp, "clutch.e")
-    k = (t >= 0.1) & (t < 0.75)
+    k = (t >= 0.1) & (t < 0.7)          # the ramp itself
     n = 25                            # samples per PWM period on the 0.1 ms grid
     m = k.sum() // n * n
     mean_p = pcl[k][:m].reshape(-1, n).mean(axis=1)
@@ -164,16 +169,17 @@ def test_pressure_and_torque_rise_with_duty_ramp(ramp):
 
 
 def test_line_resonance(step):
-    """At the settled D = 0.7 point the linearised valve has a lightly damped mode at the line
-    frequency ω = 1/sqrt(I_l·(C_cl + A_p²/k_c)) (the oil column on the cavity stiffened by the
-    piston, whose mass m_c/A_p² is 2e-4 of I_l), to 1 %: the spool chamber and the orifice
-    bridges at the upstream end shift it (measured 2.7e-4)."""
+    """At the settled D = 0.7 point (pack engaged) the linearised valve has a lightly damped
+    mode at the line frequency ω = 1/sqrt(I_l·(C_cl + A_p²/(k_c + k_r))) (the oil column on
+    the cavity stiffened by the piston on the pack, whose mass m_c/A_p² is 2e-4 of I_l), to
+    1 %: the spool chamber and the orifice bridges at the upstream end shift it (measured
+    2.7e-4)."""
     p = params(step)
     se = compile_model(MODELS / "driveline/clutch_valve_rig.yaml")
     states = [str(x) for x in se.equations.states]
     at = {s: float(sig(step, s)[-1]) for s in states}
     lm = linearize(se, at=at)
-    w = 1 / np.sqrt(p("I_l") * (p("V_cl") / p("beta") + p("A_p") ** 2 / p("k_c")))
+    w = 1 / np.sqrt(p("I_l") * (p("V_cl") / p("beta") + p("A_p") ** 2 / (p("k_c") + p("k_r"))))
     modes = [m for m in lm.modes() if m["eigenvalue"].imag > 0]
     nearest = min(modes, key=lambda m: abs(m["wn_rad_s"] - w))
     assert nearest["wn_rad_s"] == pytest.approx(w, rel=1e-2)
