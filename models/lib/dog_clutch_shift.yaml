@@ -47,11 +47,11 @@ ports:
 parameters:
   J_u:   {value: 0.05, unit: kg*m^2, description: "input-side inertia (input shaft, clutch drums, gears)", source: "estimate"}
   J_d:   {value: 0.08, unit: kg*m^2, description: "output-side inertia (output shaft, gears)", source: "estimate"}
-  n_low: {value: 0.35714, unit: "1", description: "1st gear speed ratio ω_d/ω_u (1/2.80)", source: "estimate: four-speed automatic 1st gear 2.80"}
-  n_2:   {value: 0.64516, unit: "1", description: "2nd gear speed ratio (1/1.55)", source: "estimate: four-speed automatic 2nd gear 1.55"}
-  n_3:   {value: 0.74074, unit: "1", description: "3rd gear speed ratio (1/1.35)", source: "estimate: 3rd gear 1.35"}
+  n_low: {value: 0.35714285714285715, unit: "1", description: "1st gear speed ratio ω_d/ω_u (1/2.80)", source: "estimate: four-speed automatic 1st gear 2.80"}
+  n_2:   {value: 0.6451612903225806, unit: "1", description: "2nd gear speed ratio (1/1.55)", source: "estimate: four-speed automatic 2nd gear 1.55"}
+  n_3:   {value: 0.7407407407407407, unit: "1", description: "3rd gear speed ratio (1/1.35)", source: "estimate: 3rd gear 1.35"}
   n_high: {value: 1.0, unit: "1", description: "4th gear, direct drive", source: "direct drive"}
-  n_rev: {value: -0.34483, unit: "1", description: "reverse speed ratio (−1/2.90)", source: "estimate: reverse 2.90"}
+  n_rev: {value: -0.3448275862068966, unit: "1", description: "reverse speed ratio (−1/2.90)", source: "estimate: reverse 2.90"}
   K_m:   {value: 5.0e4, unit: N*m/rad, description: "mesh (and lay-shaft) torsional stiffness of the dog gears, at the output", source: "estimate: mesh stiffness of models/lib/layshaft_gearbox.yaml with the shaft twist in series"}
   R_m:   {value: 30.0, unit: N*m*s/rad, description: "mesh damping of the dog gears, at the output", source: "estimate: damping ratio about 0.2 against the input inertia"}
   n_f:   {value: 6.0, unit: "1", description: friction faces per range clutch, source: "estimate: three plates"}
