@@ -71,7 +71,6 @@ signals:
            description: "duty cycle applied to the valve: the command ramped (the ECU's pressure profile)"}
   T_clutch: {type: function, expr: "clutch.e", description: "input clutch torque [N*m]"}
   slip: {type: function, expr: "clutch.f", description: "input clutch slip speed ω_e − ω_u [rad/s]"}
-  E_clutch: {type: integrator, input: "clutch.e*clutch.f", description: "energy dissipated in the input clutch since the start [J]"}
   T_shaft: {type: function, expr: "shaft.e + shaft_r.e", description: "propeller shaft torque [N*m]"}
 events:
   shift_start: {when: "t - t_shift", direction: rising, set: {phase: 1, duty: 0, cut: 1}}
