@@ -30,7 +30,10 @@
 # and the mean plunger stroke is K_f·D·V_s/(R_c·k_p) = D·x_p,max with the values below.
 #
 # Orifices (Merritt, Hydraulic Control Systems, 1967, Eq. 2-38): turbulent sharp-edged
-# flow Q = C_d·A·sqrt(2|Δp|/ρ)·sign(Δp). Pilot areas, linear in the plunger stroke, with a
+# flow Q = C_d·A·sqrt(2|Δp|/ρ)·sign(Δp), written as Q = C_d·A·sqrt(2/ρ)·Δp/(Δp² + p_t²)^¼,
+# which is that law for |Δp| ≫ p_t and linear (laminar) for |Δp| ≪ p_t: the slope stays
+# finite where a valve sits at zero pressure drop (an empty clutch with its vent open), which
+# the square root would make infinitely stiff. Pilot areas, linear in the plunger stroke, with a
 # small underlap area a_u so that neither orifice ever closes completely (a real seat
 # leaks; it also keeps the bridge's pressure defined at the stroke ends):
 #   A_sup = a_u + w_p·clip(x_p, 0, X_p),    A_dr = a_u + w_p·(X_p − clip(x_p, 0, X_p)).
@@ -102,6 +105,7 @@ parameters:
   X_s:    {value: 0.001, unit: m, description: spool stroke over which the lands open, source: "estimate: 1 mm land travel"}
   w_s:    {value: 0.02, unit: m, description: "main land area gradient (area per stroke)", source: "estimate: 20 mm^2 fully open, a port over 80 % of the circumference of an 8 mm spool"}
   a_u:    {value: 1.0e-8, unit: m^2, description: "underlap (leak) area of every orifice when closed", source: "estimate: 0.01 mm^2"}
+  p_t:    {value: 1000.0, unit: Pa, description: "pressure drop below which an orifice's flow turns linear (laminar)", source: "modelling choice: keeps the slope finite at zero pressure drop; at 0.4 bar the flow differs from the square-root law by 2e-4"}
   C_d:    {value: 0.61, unit: "1", description: discharge coefficient, source: "Merritt, Hydraulic Control Systems (1967), sect. 2.5: sharp-edged orifices 0.61"}
   rho:    {value: 850.0, unit: kg/m^3, description: oil density, source: "automatic-transmission fluid at about 80 °C"}
   beta:   {value: 1.0e9, unit: Pa, description: effective bulk modulus of the oil, source: "Merritt (1967) sect. 2.3: 1-1.5 GPa for de-aerated mineral oil"}
@@ -146,11 +150,11 @@ elements:
   line:     {type: Se, effort: P_line, description: line (pump) pressure}
   j_line:   {type: "0", description: line pressure node}
   j_sup:    {type: "1", description: pilot supply orifice flow}
-  o_sup:    {type: MR, flow: "C_d*(a_u + w_p*x_p)*sqrt(2*abs(e)/rho)*sign(e)",
+  o_sup:    {type: MR, flow: "C_d*(a_u + w_p*x_p)*sqrt(2/rho)*e/(e**2 + p_t**2)**0.25",
              description: "pilot supply orifice, opened by the plunger (Merritt Eq. 2-38)"}
   j_s:      {type: "0", description: pilot (solenoid cavity) pressure p_s}
   cav_s:    {type: C, compliance: V_s_ch/beta, description: pilot cavity oil compliance C_s}
-  o_dr:     {type: MR, flow: "C_d*(a_u + w_p*(X_p - x_p))*sqrt(2*abs(e)/rho)*sign(e)",
+  o_dr:     {type: MR, flow: "C_d*(a_u + w_p*(X_p - x_p))*sqrt(2/rho)*e/(e**2 + p_t**2)**0.25",
              description: "pilot drain orifice to the sump, closed by the plunger"}
   spool_area: {type: TF, ratio: 1/A_s, description: "pilot pressure on the spool end: p = F/A_s, v = Q/A_s"}
   j_xs:     {type: "1", description: spool velocity}
@@ -158,11 +162,11 @@ elements:
   spool_spring: {type: C, stiffness: k_s, description: "spool spring (state: stroke x_s)"}
   spool_damper: {type: R, resistance: b_s, description: spool viscous friction}
   j_land:   {type: "1", description: supply land flow (line to spool chamber)}
-  land_sup: {type: MR, flow: "C_d*(a_u + w_s*x_s)*sqrt(2*abs(e)/rho)*sign(e)",
+  land_sup: {type: MR, flow: "C_d*(a_u + w_s*x_s)*sqrt(2/rho)*e/(e**2 + p_t**2)**0.25",
              description: "supply land, line to spool chamber, opened as the spool moves right"}
   j_c:      {type: "0", description: spool chamber pressure p_c}
   chamber:  {type: C, compliance: V_c_ch/beta, description: spool chamber oil compliance C_c}
-  land_vent: {type: MR, flow: "C_d*(a_u + w_s*(X_s - x_s))*sqrt(2*abs(e)/rho)*sign(e)",
+  land_vent: {type: MR, flow: "C_d*(a_u + w_s*(X_s - x_s))*sqrt(2/rho)*e/(e**2 + p_t**2)**0.25",
               description: "vent land, spool chamber to vent, opened as the spool moves left"}
   j_pipe:   {type: "1", description: line flow to the clutch}
   pipe:     {type: I, inertia: I_l, description: "oil inertance of the line, rho L / A"}
