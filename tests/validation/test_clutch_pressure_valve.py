@@ -85,8 +85,9 @@ def test_steady_pressures_match_orifice_bridges(step):
     """Mean pilot and clutch pressures over the settled window against the flow balance of the
     two bridges, to 1e-3 of the line pressure (1 kPa): the orifice law is nonlinear, so the
     PWM ripple of the plunger (≈ 1 % of its stroke) biases the mean slightly, and the main
-    stage still settles on the lightly damped line mode (measured: pilot 0.2 Pa, clutch
-    ≤ 98 Pa). The three levels are far apart (0.04, 0.50, 0.96 of P_line), so a wrong area
+    stage still settles on the lightly damped line mode; the model's orifices turn laminar
+    below p_t = 1 kPa, which moves these levels by a few Pa (measured: pilot ≤ 3 Pa, clutch
+    ≤ 133 Pa). The three levels are far apart (0.04, 0.50, 0.96 of P_line), so a wrong area
     law or a swapped land would miss by far more."""
     p = params(step)
     got = []
@@ -147,7 +148,7 @@ def test_volume_balance(step):
 
 def test_energy_audit_closes(step):
     """Coil, line and bench motor work = stored change + dissipation, to 1e-9 of the work
-    (bgc's audit at rtol 1e-6; measured 6e-13)."""
+    (bgc's audit at rtol 1e-6; measured 7e-13)."""
     assert step.energy_balance["relative_residual"] < 1e-9
 
 

@@ -80,42 +80,43 @@
 #     p[34]  valve.X_s            = 0.001 [m] spool stroke over which the lands open
 #     p[35]  valve.w_s            = 0.02 [m] main land area gradient (area per stroke)
 #     p[36]  valve.a_u            = 1e-08 [m^2] underlap (leak) area of every orifice when closed
-#     p[37]  valve.C_d            = 0.61 [1] discharge coefficient
-#     p[38]  valve.rho            = 850.0 [kg/m^3] oil density
-#     p[39]  valve.beta           = 1000000000.0 [Pa] effective bulk modulus of the oil
-#     p[40]  valve.V_s_ch         = 1e-06 [m^3] pilot (solenoid) cavity volume
-#     p[41]  valve.V_c_ch         = 2e-06 [m^3] spool chamber volume
-#     p[42]  valve.V_cl           = 3e-05 [m^3] clutch cavity oil volume
-#     p[43]  valve.A_s            = 5.0265e-05 [m^2] spool end area (8 mm diameter)
-#     p[44]  valve.k_s            = 50265.0 [N/m] spool spring
-#     p[45]  valve.m_s            = 0.01 [kg] spool mass
-#     p[46]  valve.b_s            = 22.4 [N*s/m] spool viscous friction
-#     p[47]  valve.I_l            = 15030000.0 [kg/m^4] line inertance rho L/A (0.5 m of 6 mm bore)
-#     p[48]  valve.R_l            = 94200000.0 [Pa*s/m^3] line laminar resistance 128 mu L/(pi d^4)
-#     p[49]  valve.R_leak         = 1200000000000.0 [Pa*s/m^3] clutch piston seal leakage (laminar)
-#     p[50]  valve.p_vap          = -80000.0 [Pa] cavitation pressure, gauge (0.2 bar absolute)
-#     p[51]  valve.k_vap          = 1000.0 [1] compliance ratio of the cavitated cavity to the oil-filled one
-#     p[52]  valve.A_p            = 0.01225 [m^2] clutch piston area (annulus 100/160 mm)
-#     p[53]  valve.m_c            = 0.5 [kg] piston and pressure plate mass
-#     p[54]  valve.k_c            = 20000000.0 [N/m] clutch pack effective stiffness (plates, separator springs), in contact
-#     p[55]  valve.x_0            = 0.0005 [m] pack clearance (piston travel to the kiss point)
-#     p[56]  valve.F_r0           = 600.0 [N] return spring preload at the retracted stop
-#     p[57]  valve.k_r            = 200000.0 [N/m] return spring rate
-#     p[58]  valve.k_stop         = 100000000.0 [N/m] stiffness of the retracted-piston stop
-#     p[59]  valve.b_c            = 6000.0 [N*s/m] piston and pack structural damping
-#     p[60]  tr.J_u               = 0.05 [kg*m^2] input-side inertia (input shaft, clutch drums, gears)
-#     p[61]  tr.J_d               = 0.08 [kg*m^2] output-side inertia (output shaft, gears)
-#     p[62]  tr.n_low             = 0.35714285714285715 [1] 1st gear speed ratio ω_d/ω_u (1/2.80)
-#     p[63]  tr.n_2               = 0.6451612903225806 [1] 2nd gear speed ratio (1/1.55)
-#     p[64]  tr.n_3               = 0.7407407407407407 [1] 3rd gear speed ratio (1/1.35)
-#     p[65]  tr.n_high            = 1.0 [1] 4th gear, direct drive
-#     p[66]  tr.n_rev             = -0.3448275862068966 [1] reverse speed ratio (−1/2.90)
-#     p[67]  tr.K_m               = 50000.0 [N*m/rad] mesh (and lay-shaft) torsional stiffness of the dog gears, at the output
-#     p[68]  tr.R_m               = 30.0 [N*m*s/rad] mesh damping of the dog gears, at the output
-#     p[69]  tr.n_f               = 6.0 [1] friction faces per range clutch
-#     p[70]  tr.mu_c              = 0.12 [1] wet friction coefficient
-#     p[71]  tr.r_m               = 0.065 [m] mean friction radius of the range clutches
-#     p[72]  tr.w_c               = 0.5 [rad/s] clutch regularisation tanh(slip/w_c)
+#     p[37]  valve.p_t            = 1000.0 [Pa] pressure drop below which an orifice's flow turns linear (laminar)
+#     p[38]  valve.C_d            = 0.61 [1] discharge coefficient
+#     p[39]  valve.rho            = 850.0 [kg/m^3] oil density
+#     p[40]  valve.beta           = 1000000000.0 [Pa] effective bulk modulus of the oil
+#     p[41]  valve.V_s_ch         = 1e-06 [m^3] pilot (solenoid) cavity volume
+#     p[42]  valve.V_c_ch         = 2e-06 [m^3] spool chamber volume
+#     p[43]  valve.V_cl           = 3e-05 [m^3] clutch cavity oil volume
+#     p[44]  valve.A_s            = 5.0265e-05 [m^2] spool end area (8 mm diameter)
+#     p[45]  valve.k_s            = 50265.0 [N/m] spool spring
+#     p[46]  valve.m_s            = 0.01 [kg] spool mass
+#     p[47]  valve.b_s            = 22.4 [N*s/m] spool viscous friction
+#     p[48]  valve.I_l            = 15030000.0 [kg/m^4] line inertance rho L/A (0.5 m of 6 mm bore)
+#     p[49]  valve.R_l            = 94200000.0 [Pa*s/m^3] line laminar resistance 128 mu L/(pi d^4)
+#     p[50]  valve.R_leak         = 1200000000000.0 [Pa*s/m^3] clutch piston seal leakage (laminar)
+#     p[51]  valve.p_vap          = -80000.0 [Pa] cavitation pressure, gauge (0.2 bar absolute)
+#     p[52]  valve.k_vap          = 1000.0 [1] compliance ratio of the cavitated cavity to the oil-filled one
+#     p[53]  valve.A_p            = 0.01225 [m^2] clutch piston area (annulus 100/160 mm)
+#     p[54]  valve.m_c            = 0.5 [kg] piston and pressure plate mass
+#     p[55]  valve.k_c            = 20000000.0 [N/m] clutch pack effective stiffness (plates, separator springs), in contact
+#     p[56]  valve.x_0            = 0.0005 [m] pack clearance (piston travel to the kiss point)
+#     p[57]  valve.F_r0           = 600.0 [N] return spring preload at the retracted stop
+#     p[58]  valve.k_r            = 200000.0 [N/m] return spring rate
+#     p[59]  valve.k_stop         = 100000000.0 [N/m] stiffness of the retracted-piston stop
+#     p[60]  valve.b_c            = 6000.0 [N*s/m] piston and pack structural damping
+#     p[61]  tr.J_u               = 0.05 [kg*m^2] input-side inertia (input shaft, clutch drums, gears)
+#     p[62]  tr.J_d               = 0.08 [kg*m^2] output-side inertia (output shaft, gears)
+#     p[63]  tr.n_low             = 0.35714285714285715 [1] 1st gear speed ratio ω_d/ω_u (1/2.80)
+#     p[64]  tr.n_2               = 0.6451612903225806 [1] 2nd gear speed ratio (1/1.55)
+#     p[65]  tr.n_3               = 0.7407407407407407 [1] 3rd gear speed ratio (1/1.35)
+#     p[66]  tr.n_high            = 1.0 [1] 4th gear, direct drive
+#     p[67]  tr.n_rev             = -0.3448275862068966 [1] reverse speed ratio (−1/2.90)
+#     p[68]  tr.K_m               = 50000.0 [N*m/rad] mesh (and lay-shaft) torsional stiffness of the dog gears, at the output
+#     p[69]  tr.R_m               = 30.0 [N*m*s/rad] mesh damping of the dog gears, at the output
+#     p[70]  tr.n_f               = 6.0 [1] friction faces per range clutch
+#     p[71]  tr.mu_c              = 0.12 [1] wet friction coefficient
+#     p[72]  tr.r_m               = 0.065 [m] mean friction radius of the range clutches
+#     p[73]  tr.w_c               = 0.5 [rad/s] clutch regularisation tanh(slip/w_c)
 """Standalone model module generated by bgc; see the comments above."""
 import functools
 import json
@@ -133,9 +134,9 @@ INITIAL = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
 INPUTS = ('thr', 'valve.P_line', 'tr.N_low', 'tr.N_high', 'tr.N_rev')
 DISCRETE = ('duty', 'dog', 'cut', 'phase', 't_neutral')
 DISCRETE_INITIAL = (0.7, -1.0, 0.0, 0.0, 1000000.0)
-PARAMETERS = ('m', 'g', 'c_a', 'f_r', 'v_eps', 'r_w', 'i_fd', 'J_e', 'T_max', 'b_f', 'K_t', 'R_t', 'n_fc', 'mu_cl', 'r_cl', 'w_cl', 't_shift', 'N_rel', 'T_dog', 'D_on', 'D_apply', 'T_release', 'T_apply', 'tau_dog', 'w_lock', 'valve.V_s', 'valve.R_c', 'valve.L_c', 'valve.K_f', 'valve.m_p', 'valve.k_p', 'valve.b_p', 'valve.X_p', 'valve.w_p', 'valve.X_s', 'valve.w_s', 'valve.a_u', 'valve.C_d', 'valve.rho', 'valve.beta', 'valve.V_s_ch', 'valve.V_c_ch', 'valve.V_cl', 'valve.A_s', 'valve.k_s', 'valve.m_s', 'valve.b_s', 'valve.I_l', 'valve.R_l', 'valve.R_leak', 'valve.p_vap', 'valve.k_vap', 'valve.A_p', 'valve.m_c', 'valve.k_c', 'valve.x_0', 'valve.F_r0', 'valve.k_r', 'valve.k_stop', 'valve.b_c', 'tr.J_u', 'tr.J_d', 'tr.n_low', 'tr.n_2', 'tr.n_3', 'tr.n_high', 'tr.n_rev', 'tr.K_m', 'tr.R_m', 'tr.n_f', 'tr.mu_c', 'tr.r_m', 'tr.w_c')
-PARAMETER_DEFAULTS = (1400.0, 9.81, 0.4, 0.012, 0.05, 0.3, 3.7, 0.15, 200.0, 0.05, 4000.0, 20.0, 6.0, 0.12, 0.065, 0.5, 0.5, 100.0, 0.05, 0.7, 0.5, 0.04, 0.02, 5.0, 1.0, 12.0, 5.0, 0.01, 0.41667, 0.02, 2000.0, 8.9, 0.0005, 0.001, 0.001, 0.02, 1e-08, 0.61, 850.0, 1000000000.0, 1e-06, 2e-06, 3e-05, 5.0265e-05, 50265.0, 0.01, 22.4, 15030000.0, 94200000.0, 1200000000000.0, -80000.0, 1000.0, 0.01225, 0.5, 20000000.0, 0.0005, 600.0, 200000.0, 100000000.0, 6000.0, 0.05, 0.08, 0.35714285714285715, 0.6451612903225806, 0.7407407407407407, 1.0, -0.3448275862068966, 50000.0, 30.0, 6.0, 0.12, 0.065, 0.5)
-PARAMETER_UNITS = ('kg', 'm/s^2', 'N*s^2/m^2', '1', 'm/s', 'm', '1', 'kg*m^2', 'N*m', 'N*m*s/rad', 'N*m/rad', 'N*m*s/rad', '1', '1', 'm', 'rad/s', 's', 'N', 's', '1', '1', 's', 's', 'N*m', 'rad/s', 'V', 'ohm', 'H', 'N/A', 'kg', 'N/m', 'N*s/m', 'm', 'm', 'm', 'm', 'm^2', '1', 'kg/m^3', 'Pa', 'm^3', 'm^3', 'm^3', 'm^2', 'N/m', 'kg', 'N*s/m', 'kg/m^4', 'Pa*s/m^3', 'Pa*s/m^3', 'Pa', '1', 'm^2', 'kg', 'N/m', 'm', 'N', 'N/m', 'N/m', 'N*s/m', 'kg*m^2', 'kg*m^2', '1', '1', '1', '1', '1', 'N*m/rad', 'N*m*s/rad', '1', '1', 'm', 'rad/s')
+PARAMETERS = ('m', 'g', 'c_a', 'f_r', 'v_eps', 'r_w', 'i_fd', 'J_e', 'T_max', 'b_f', 'K_t', 'R_t', 'n_fc', 'mu_cl', 'r_cl', 'w_cl', 't_shift', 'N_rel', 'T_dog', 'D_on', 'D_apply', 'T_release', 'T_apply', 'tau_dog', 'w_lock', 'valve.V_s', 'valve.R_c', 'valve.L_c', 'valve.K_f', 'valve.m_p', 'valve.k_p', 'valve.b_p', 'valve.X_p', 'valve.w_p', 'valve.X_s', 'valve.w_s', 'valve.a_u', 'valve.p_t', 'valve.C_d', 'valve.rho', 'valve.beta', 'valve.V_s_ch', 'valve.V_c_ch', 'valve.V_cl', 'valve.A_s', 'valve.k_s', 'valve.m_s', 'valve.b_s', 'valve.I_l', 'valve.R_l', 'valve.R_leak', 'valve.p_vap', 'valve.k_vap', 'valve.A_p', 'valve.m_c', 'valve.k_c', 'valve.x_0', 'valve.F_r0', 'valve.k_r', 'valve.k_stop', 'valve.b_c', 'tr.J_u', 'tr.J_d', 'tr.n_low', 'tr.n_2', 'tr.n_3', 'tr.n_high', 'tr.n_rev', 'tr.K_m', 'tr.R_m', 'tr.n_f', 'tr.mu_c', 'tr.r_m', 'tr.w_c')
+PARAMETER_DEFAULTS = (1400.0, 9.81, 0.4, 0.012, 0.05, 0.3, 3.7, 0.15, 200.0, 0.05, 4000.0, 20.0, 6.0, 0.12, 0.065, 0.5, 0.5, 100.0, 0.05, 0.7, 0.5, 0.04, 0.02, 5.0, 1.0, 12.0, 5.0, 0.01, 0.41667, 0.02, 2000.0, 8.9, 0.0005, 0.001, 0.001, 0.02, 1e-08, 1000.0, 0.61, 850.0, 1000000000.0, 1e-06, 2e-06, 3e-05, 5.0265e-05, 50265.0, 0.01, 22.4, 15030000.0, 94200000.0, 1200000000000.0, -80000.0, 1000.0, 0.01225, 0.5, 20000000.0, 0.0005, 600.0, 200000.0, 100000000.0, 6000.0, 0.05, 0.08, 0.35714285714285715, 0.6451612903225806, 0.7407407407407407, 1.0, -0.3448275862068966, 50000.0, 30.0, 6.0, 0.12, 0.065, 0.5)
+PARAMETER_UNITS = ('kg', 'm/s^2', 'N*s^2/m^2', '1', 'm/s', 'm', '1', 'kg*m^2', 'N*m', 'N*m*s/rad', 'N*m/rad', 'N*m*s/rad', '1', '1', 'm', 'rad/s', 's', 'N', 's', '1', '1', 's', 's', 'N*m', 'rad/s', 'V', 'ohm', 'H', 'N/A', 'kg', 'N/m', 'N*s/m', 'm', 'm', 'm', 'm', 'm^2', 'Pa', '1', 'kg/m^3', 'Pa', 'm^3', 'm^3', 'm^3', 'm^2', 'N/m', 'kg', 'N*s/m', 'kg/m^4', 'Pa*s/m^3', 'Pa*s/m^3', 'Pa', '1', 'm^2', 'kg', 'N/m', 'm', 'N', 'N/m', 'N/m', 'N*s/m', 'kg*m^2', 'kg*m^2', '1', '1', '1', '1', '1', 'N*m/rad', 'N*m*s/rad', '1', '1', 'm', 'rad/s')
 INPUT_DEFAULTS = (0.5, 1000000.0, 0.0, 0.0, 0.0)
 DISCRETE_UNITS = ('1', '1', '1', '1', 's')
 INPUT_UNITS = ('1', 'Pa', 'N', 'N', 'N')
@@ -160,7 +161,7 @@ def rhs(t, x, u, p):
     """State derivatives dx/dt; x, u, p are sequences of floats in the orders above."""
     engine__p, shaft__q, car__p, valve__coil_l__p, valve__plunger__p, valve__plunger_spring__q, valve__cav_s__q, valve__spool__p, valve__spool_spring__q, valve__chamber__q, valve__pipe__p, valve__cavity__q, valve__piston__p, valve__pack__q, tr__shafts__u__p, tr__shafts__d__p, tr__mesh_2__q, tr__mesh_3__q, duty_r__y = x
     thr, valve__P_line, tr__N_low, tr__N_high, tr__N_rev, duty, dog, cut, _, _ = u
-    m, g, c_a, f_r, v_eps, r_w, i_fd, J_e, T_max, b_f, K_t, R_t, n_fc, mu_cl, r_cl, w_cl, _, _, _, D_on, _, T_release, T_apply, _, _, valve__V_s, valve__R_c, valve__L_c, valve__K_f, valve__m_p, valve__k_p, valve__b_p, valve__X_p, valve__w_p, valve__X_s, valve__w_s, valve__a_u, valve__C_d, valve__rho, valve__beta, valve__V_s_ch, valve__V_c_ch, valve__V_cl, valve__A_s, valve__k_s, valve__m_s, valve__b_s, valve__I_l, valve__R_l, valve__R_leak, valve__p_vap, valve__k_vap, valve__A_p, valve__m_c, valve__k_c, valve__x_0, valve__F_r0, valve__k_r, valve__k_stop, valve__b_c, tr__J_u, tr__J_d, tr__n_low, tr__n_2, tr__n_3, tr__n_high, tr__n_rev, tr__K_m, tr__R_m, tr__n_f, tr__mu_c, tr__r_m, tr__w_c = p
+    m, g, c_a, f_r, v_eps, r_w, i_fd, J_e, T_max, b_f, K_t, R_t, n_fc, mu_cl, r_cl, w_cl, _, _, _, D_on, _, T_release, T_apply, _, _, valve__V_s, valve__R_c, valve__L_c, valve__K_f, valve__m_p, valve__k_p, valve__b_p, valve__X_p, valve__w_p, valve__X_s, valve__w_s, valve__a_u, valve__p_t, valve__C_d, valve__rho, valve__beta, valve__V_s_ch, valve__V_c_ch, valve__V_cl, valve__A_s, valve__k_s, valve__m_s, valve__b_s, valve__I_l, valve__R_l, valve__R_leak, valve__p_vap, valve__k_vap, valve__A_p, valve__m_c, valve__k_c, valve__x_0, valve__F_r0, valve__k_r, valve__k_stop, valve__b_c, tr__J_u, tr__J_d, tr__n_low, tr__n_2, tr__n_3, tr__n_high, tr__n_rev, tr__K_m, tr__R_m, tr__n_f, tr__mu_c, tr__r_m, tr__w_c = p
     engine__f = engine__p/J_e
     tau_e = -b_f*engine__f + T_max*thr*(1 - cut)
     tr__shafts__u__f = tr__shafts__u__p/tr__J_u
@@ -192,12 +193,12 @@ def rhs(t, x, u, p):
     valve__cav_s__e = valve__beta*valve__cav_s__q/valve__V_s_ch
     valve__b11__e = valve__P_line - valve__cav_s__e
     valve__x_p = min(valve__X_p, max(0, valve__plunger_spring__q))
-    valve__o_sup__f = valve__C_d*math.sqrt(2)*math.sqrt(1/valve__rho)*math.sqrt(abs(valve__b11__e))*(valve__a_u + valve__w_p*valve__x_p)*_sign(valve__b11__e)
+    valve__o_sup__f = valve__C_d*valve__b11__e*math.sqrt(2)*math.sqrt(1/valve__rho)*(valve__b11__e**2 + valve__p_t**2)**(-0.25)*(valve__a_u + valve__w_p*valve__x_p)
     valve__chamber__e = valve__beta*valve__chamber__q/valve__V_c_ch
     valve__b21__e = valve__P_line - valve__chamber__e
     valve__x_s = min(valve__X_s, max(0, valve__spool_spring__q))
-    valve__land_sup__f = valve__C_d*math.sqrt(2)*math.sqrt(1/valve__rho)*math.sqrt(abs(valve__b21__e))*(valve__a_u + valve__w_s*valve__x_s)*_sign(valve__b21__e)
-    valve__o_dr__f = valve__C_d*math.sqrt(2)*math.sqrt(1/valve__rho)*math.sqrt(abs(valve__cav_s__e))*(valve__a_u + valve__w_p*(valve__X_p - valve__x_p))*_sign(valve__cav_s__e)
+    valve__land_sup__f = valve__C_d*valve__b21__e*math.sqrt(2)*math.sqrt(1/valve__rho)*(valve__b21__e**2 + valve__p_t**2)**(-0.25)*(valve__a_u + valve__w_s*valve__x_s)
+    valve__o_dr__f = valve__C_d*valve__cav_s__e*math.sqrt(2)*math.sqrt(1/valve__rho)*(valve__cav_s__e**2 + valve__p_t**2)**(-0.25)*(valve__a_u + valve__w_p*(valve__X_p - valve__x_p))
     valve__spool__f = valve__spool__p/valve__m_s
     valve__spool_area__in__f = valve__A_s*valve__spool__f
     valve__b13__f = valve__o_sup__f - valve__o_dr__f - valve__spool_area__in__f
@@ -205,7 +206,7 @@ def rhs(t, x, u, p):
     valve__spool_spring__e = valve__k_s*valve__spool_spring__q
     valve__spool_damper__e = valve__b_s*valve__spool__f
     valve__b17__e = valve__spool_area__out__e - valve__spool_damper__e - valve__spool_spring__e
-    valve__land_vent__f = valve__C_d*math.sqrt(2)*math.sqrt(1/valve__rho)*math.sqrt(abs(valve__chamber__e))*(valve__a_u + valve__w_s*(valve__X_s - valve__x_s))*_sign(valve__chamber__e)
+    valve__land_vent__f = valve__C_d*valve__chamber__e*math.sqrt(2)*math.sqrt(1/valve__rho)*(valve__chamber__e**2 + valve__p_t**2)**(-0.25)*(valve__a_u + valve__w_s*(valve__X_s - valve__x_s))
     valve__pipe__f = valve__pipe__p/valve__I_l
     valve__b23__f = valve__land_sup__f - valve__land_vent__f - valve__pipe__f
     valve__pipe_r__e = valve__R_l*valve__pipe__f
@@ -265,7 +266,7 @@ def jac_values(t, x, u, p):
     """∂(dx/dt)/∂x, derived symbolically: the nonzero entries in the CSC order of JAC_INDPTR, JAC_INDICES."""
     engine__p, _, car__p, _, _, valve__plunger_spring__q, valve__cav_s__q, _, valve__spool_spring__q, valve__chamber__q, _, valve__cavity__q, _, valve__pack__q, tr__shafts__u__p, tr__shafts__d__p, _, _, duty_r__y = x
     _, valve__P_line, tr__N_low, tr__N_high, tr__N_rev, duty, dog, _, _, _ = u
-    m, g, c_a, f_r, v_eps, r_w, i_fd, J_e, _, b_f, K_t, R_t, n_fc, mu_cl, r_cl, w_cl, _, _, _, D_on, _, T_release, T_apply, _, _, valve__V_s, valve__R_c, valve__L_c, valve__K_f, valve__m_p, valve__k_p, valve__b_p, valve__X_p, valve__w_p, valve__X_s, valve__w_s, valve__a_u, valve__C_d, valve__rho, valve__beta, valve__V_s_ch, valve__V_c_ch, valve__V_cl, valve__A_s, valve__k_s, valve__m_s, valve__b_s, valve__I_l, valve__R_l, valve__R_leak, valve__p_vap, valve__k_vap, valve__A_p, valve__m_c, valve__k_c, valve__x_0, _, valve__k_r, valve__k_stop, valve__b_c, tr__J_u, tr__J_d, tr__n_low, tr__n_2, tr__n_3, tr__n_high, tr__n_rev, tr__K_m, tr__R_m, tr__n_f, tr__mu_c, tr__r_m, tr__w_c = p
+    m, g, c_a, f_r, v_eps, r_w, i_fd, J_e, _, b_f, K_t, R_t, n_fc, mu_cl, r_cl, w_cl, _, _, _, D_on, _, T_release, T_apply, _, _, valve__V_s, valve__R_c, valve__L_c, valve__K_f, valve__m_p, valve__k_p, valve__b_p, valve__X_p, valve__w_p, valve__X_s, valve__w_s, valve__a_u, valve__p_t, valve__C_d, valve__rho, valve__beta, valve__V_s_ch, valve__V_c_ch, valve__V_cl, valve__A_s, valve__k_s, valve__m_s, valve__b_s, valve__I_l, valve__R_l, valve__R_leak, valve__p_vap, valve__k_vap, valve__A_p, valve__m_c, valve__k_c, valve__x_0, _, valve__k_r, valve__k_stop, valve__b_c, tr__J_u, tr__J_d, tr__n_low, tr__n_2, tr__n_3, tr__n_high, tr__n_rev, tr__K_m, tr__R_m, tr__n_f, tr__mu_c, tr__r_m, tr__w_c = p
     engine__f = engine__p/J_e
     _d0_engine__f = 1/J_e
     _d0_tau_e = -_d0_engine__f*b_f
@@ -302,25 +303,25 @@ def jac_values(t, x, u, p):
     valve__b11__e = valve__P_line - valve__cav_s__e
     valve__x_p = min(valve__X_p, max(0, valve__plunger_spring__q))
     _d5_valve__x_p = ((0) if (valve__X_p <= max(0, valve__plunger_spring__q)) else (((0) if (valve__plunger_spring__q <= 0) else (1))))
-    _d5_valve__o_sup__f = _d5_valve__x_p*valve__C_d*valve__w_p*math.sqrt(2)*math.sqrt(1/valve__rho)*math.sqrt(abs(valve__b11__e))*_sign(valve__b11__e)
-    _d6_valve__o_sup__f = -_d6_valve__cav_s__e*valve__C_d*math.sqrt(2)*math.sqrt(1/valve__rho)*(valve__a_u + valve__w_p*valve__x_p)*((((1/2)*_sign(valve__b11__e)/math.sqrt(abs(valve__b11__e))) if (abs(valve__b11__e) != 0) else (0)))*_sign(valve__b11__e)
+    _d5_valve__o_sup__f = _d5_valve__x_p*valve__C_d*valve__b11__e*valve__w_p*math.sqrt(2)*math.sqrt(1/valve__rho)*(valve__b11__e**2 + valve__p_t**2)**(-0.25)
+    _d6_valve__o_sup__f = -_d6_valve__cav_s__e*(valve__C_d*math.sqrt(2)*math.sqrt(1/valve__rho)*(valve__b11__e**2 + valve__p_t**2)**(-0.25)*(valve__a_u + valve__w_p*valve__x_p) - 0.5*valve__C_d*math.sqrt(2)*valve__b11__e**2*math.sqrt(1/valve__rho)*(valve__b11__e**2 + valve__p_t**2)**(-1.25)*(valve__a_u + valve__w_p*valve__x_p))
     valve__chamber__e = valve__beta*valve__chamber__q/valve__V_c_ch
     _d9_valve__chamber__e = valve__beta/valve__V_c_ch
     valve__b21__e = valve__P_line - valve__chamber__e
     valve__x_s = min(valve__X_s, max(0, valve__spool_spring__q))
     _d8_valve__x_s = ((0) if (valve__X_s <= max(0, valve__spool_spring__q)) else (((0) if (valve__spool_spring__q <= 0) else (1))))
-    _d8_valve__land_sup__f = _d8_valve__x_s*valve__C_d*valve__w_s*math.sqrt(2)*math.sqrt(1/valve__rho)*math.sqrt(abs(valve__b21__e))*_sign(valve__b21__e)
-    _d9_valve__land_sup__f = -_d9_valve__chamber__e*valve__C_d*math.sqrt(2)*math.sqrt(1/valve__rho)*(valve__a_u + valve__w_s*valve__x_s)*((((1/2)*_sign(valve__b21__e)/math.sqrt(abs(valve__b21__e))) if (abs(valve__b21__e) != 0) else (0)))*_sign(valve__b21__e)
-    _d5_valve__o_dr__f = -_d5_valve__x_p*valve__C_d*valve__w_p*math.sqrt(2)*math.sqrt(1/valve__rho)*math.sqrt(abs(valve__cav_s__e))*_sign(valve__cav_s__e)
-    _d6_valve__o_dr__f = _d6_valve__cav_s__e*valve__C_d*math.sqrt(2)*math.sqrt(1/valve__rho)*(valve__a_u + valve__w_p*(valve__X_p - valve__x_p))*((((1/2)*_sign(valve__cav_s__e)/math.sqrt(abs(valve__cav_s__e))) if (abs(valve__cav_s__e) != 0) else (0)))*_sign(valve__cav_s__e)
+    _d8_valve__land_sup__f = _d8_valve__x_s*valve__C_d*valve__b21__e*valve__w_s*math.sqrt(2)*math.sqrt(1/valve__rho)*(valve__b21__e**2 + valve__p_t**2)**(-0.25)
+    _d9_valve__land_sup__f = -_d9_valve__chamber__e*(valve__C_d*math.sqrt(2)*math.sqrt(1/valve__rho)*(valve__b21__e**2 + valve__p_t**2)**(-0.25)*(valve__a_u + valve__w_s*valve__x_s) - 0.5*valve__C_d*math.sqrt(2)*valve__b21__e**2*math.sqrt(1/valve__rho)*(valve__b21__e**2 + valve__p_t**2)**(-1.25)*(valve__a_u + valve__w_s*valve__x_s))
+    _d5_valve__o_dr__f = -_d5_valve__x_p*valve__C_d*valve__cav_s__e*valve__w_p*math.sqrt(2)*math.sqrt(1/valve__rho)*(valve__cav_s__e**2 + valve__p_t**2)**(-0.25)
+    _d6_valve__o_dr__f = _d6_valve__cav_s__e*(valve__C_d*math.sqrt(2)*math.sqrt(1/valve__rho)*(valve__cav_s__e**2 + valve__p_t**2)**(-0.25)*(valve__a_u + valve__w_p*(valve__X_p - valve__x_p)) - 0.5*valve__C_d*math.sqrt(2)*valve__cav_s__e**2*math.sqrt(1/valve__rho)*(valve__cav_s__e**2 + valve__p_t**2)**(-1.25)*(valve__a_u + valve__w_p*(valve__X_p - valve__x_p)))
     _d7_valve__spool__f = 1/valve__m_s
     _d7_valve__spool_area__in__f = _d7_valve__spool__f*valve__A_s
     _d5_valve__b13__f = _d5_valve__o_sup__f - _d5_valve__o_dr__f
     _d6_valve__b13__f = _d6_valve__o_sup__f - _d6_valve__o_dr__f
     _d6_valve__spool_area__out__e = _d6_valve__cav_s__e*valve__A_s
     _d7_valve__spool_damper__e = _d7_valve__spool__f*valve__b_s
-    _d8_valve__land_vent__f = -_d8_valve__x_s*valve__C_d*valve__w_s*math.sqrt(2)*math.sqrt(1/valve__rho)*math.sqrt(abs(valve__chamber__e))*_sign(valve__chamber__e)
-    _d9_valve__land_vent__f = _d9_valve__chamber__e*valve__C_d*math.sqrt(2)*math.sqrt(1/valve__rho)*(valve__a_u + valve__w_s*(valve__X_s - valve__x_s))*((((1/2)*_sign(valve__chamber__e)/math.sqrt(abs(valve__chamber__e))) if (abs(valve__chamber__e) != 0) else (0)))*_sign(valve__chamber__e)
+    _d8_valve__land_vent__f = -_d8_valve__x_s*valve__C_d*valve__chamber__e*valve__w_s*math.sqrt(2)*math.sqrt(1/valve__rho)*(valve__chamber__e**2 + valve__p_t**2)**(-0.25)
+    _d9_valve__land_vent__f = _d9_valve__chamber__e*(valve__C_d*math.sqrt(2)*math.sqrt(1/valve__rho)*(valve__chamber__e**2 + valve__p_t**2)**(-0.25)*(valve__a_u + valve__w_s*(valve__X_s - valve__x_s)) - 0.5*valve__C_d*math.sqrt(2)*valve__chamber__e**2*math.sqrt(1/valve__rho)*(valve__chamber__e**2 + valve__p_t**2)**(-1.25)*(valve__a_u + valve__w_s*(valve__X_s - valve__x_s)))
     _d10_valve__pipe__f = 1/valve__I_l
     _d8_valve__b23__f = _d8_valve__land_sup__f - _d8_valve__land_vent__f
     _d9_valve__b23__f = _d9_valve__land_sup__f - _d9_valve__land_vent__f
@@ -408,7 +409,7 @@ def signals(t, _X, _U, p):
     _U = numpy.asarray(_U, dtype=float).reshape(10, -1)
     engine__p, shaft__q, car__p, valve__coil_l__p, valve__plunger__p, valve__plunger_spring__q, valve__cav_s__q, valve__spool__p, valve__spool_spring__q, valve__chamber__q, valve__pipe__p, valve__cavity__q, valve__piston__p, valve__pack__q, tr__shafts__u__p, tr__shafts__d__p, tr__mesh_2__q, tr__mesh_3__q, duty_r__y = _X
     thr, valve__P_line, tr__N_low, tr__N_high, tr__N_rev, duty, dog, cut, phase, t_neutral = _U
-    m, g, c_a, f_r, v_eps, r_w, i_fd, J_e, T_max, b_f, K_t, R_t, n_fc, mu_cl, r_cl, w_cl, t_shift, N_rel, T_dog, D_on, D_apply, T_release, T_apply, tau_dog, w_lock, valve__V_s, valve__R_c, valve__L_c, valve__K_f, valve__m_p, valve__k_p, valve__b_p, valve__X_p, valve__w_p, valve__X_s, valve__w_s, valve__a_u, valve__C_d, valve__rho, valve__beta, valve__V_s_ch, valve__V_c_ch, valve__V_cl, valve__A_s, valve__k_s, valve__m_s, valve__b_s, valve__I_l, valve__R_l, valve__R_leak, valve__p_vap, valve__k_vap, valve__A_p, valve__m_c, valve__k_c, valve__x_0, valve__F_r0, valve__k_r, valve__k_stop, valve__b_c, tr__J_u, tr__J_d, tr__n_low, tr__n_2, tr__n_3, tr__n_high, tr__n_rev, tr__K_m, tr__R_m, tr__n_f, tr__mu_c, tr__r_m, tr__w_c = p
+    m, g, c_a, f_r, v_eps, r_w, i_fd, J_e, T_max, b_f, K_t, R_t, n_fc, mu_cl, r_cl, w_cl, t_shift, N_rel, T_dog, D_on, D_apply, T_release, T_apply, tau_dog, w_lock, valve__V_s, valve__R_c, valve__L_c, valve__K_f, valve__m_p, valve__k_p, valve__b_p, valve__X_p, valve__w_p, valve__X_s, valve__w_s, valve__a_u, valve__p_t, valve__C_d, valve__rho, valve__beta, valve__V_s_ch, valve__V_c_ch, valve__V_cl, valve__A_s, valve__k_s, valve__m_s, valve__b_s, valve__I_l, valve__R_l, valve__R_leak, valve__p_vap, valve__k_vap, valve__A_p, valve__m_c, valve__k_c, valve__x_0, valve__F_r0, valve__k_r, valve__k_stop, valve__b_c, tr__J_u, tr__J_d, tr__n_low, tr__n_2, tr__n_3, tr__n_high, tr__n_rev, tr__K_m, tr__R_m, tr__n_f, tr__mu_c, tr__r_m, tr__w_c = p
     _full = numpy.ones_like(t)
     engine__f = engine__p/J_e
     tau_e = -b_f*engine__f + T_max*thr*(1 - cut)
@@ -441,13 +442,13 @@ def signals(t, _X, _U, p):
     valve__cav_s__e = valve__beta*valve__cav_s__q/valve__V_s_ch
     valve__b11__e = valve__P_line - valve__cav_s__e
     valve__x_p = functools.reduce(numpy.minimum, [valve__X_p, functools.reduce(numpy.maximum, [0, valve__plunger_spring__q])])
-    valve__o_sup__f = valve__C_d*numpy.sqrt(2)*numpy.sqrt(1/valve__rho)*numpy.sqrt(abs(valve__b11__e))*(valve__a_u + valve__w_p*valve__x_p)*numpy.sign(valve__b11__e)
+    valve__o_sup__f = valve__C_d*valve__b11__e*numpy.sqrt(2)*numpy.sqrt(1/valve__rho)*(valve__b11__e**2 + valve__p_t**2)**(-0.25)*(valve__a_u + valve__w_p*valve__x_p)
     valve__chamber__e = valve__beta*valve__chamber__q/valve__V_c_ch
     valve__b21__e = valve__P_line - valve__chamber__e
     valve__x_s = functools.reduce(numpy.minimum, [valve__X_s, functools.reduce(numpy.maximum, [0, valve__spool_spring__q])])
-    valve__land_sup__f = valve__C_d*numpy.sqrt(2)*numpy.sqrt(1/valve__rho)*numpy.sqrt(abs(valve__b21__e))*(valve__a_u + valve__w_s*valve__x_s)*numpy.sign(valve__b21__e)
+    valve__land_sup__f = valve__C_d*valve__b21__e*numpy.sqrt(2)*numpy.sqrt(1/valve__rho)*(valve__b21__e**2 + valve__p_t**2)**(-0.25)*(valve__a_u + valve__w_s*valve__x_s)
     valve__b9__f = valve__land_sup__f + valve__o_sup__f
-    valve__o_dr__f = valve__C_d*numpy.sqrt(2)*numpy.sqrt(1/valve__rho)*numpy.sqrt(abs(valve__cav_s__e))*(valve__a_u + valve__w_p*(valve__X_p - valve__x_p))*numpy.sign(valve__cav_s__e)
+    valve__o_dr__f = valve__C_d*valve__cav_s__e*numpy.sqrt(2)*numpy.sqrt(1/valve__rho)*(valve__cav_s__e**2 + valve__p_t**2)**(-0.25)*(valve__a_u + valve__w_p*(valve__X_p - valve__x_p))
     valve__spool__f = valve__spool__p/valve__m_s
     valve__spool_area__in__f = valve__A_s*valve__spool__f
     valve__b13__f = valve__o_sup__f - valve__o_dr__f - valve__spool_area__in__f
@@ -455,7 +456,7 @@ def signals(t, _X, _U, p):
     valve__spool_spring__e = valve__k_s*valve__spool_spring__q
     valve__spool_damper__e = valve__b_s*valve__spool__f
     valve__b17__e = valve__spool_area__out__e - valve__spool_damper__e - valve__spool_spring__e
-    valve__land_vent__f = valve__C_d*numpy.sqrt(2)*numpy.sqrt(1/valve__rho)*numpy.sqrt(abs(valve__chamber__e))*(valve__a_u + valve__w_s*(valve__X_s - valve__x_s))*numpy.sign(valve__chamber__e)
+    valve__land_vent__f = valve__C_d*valve__chamber__e*numpy.sqrt(2)*numpy.sqrt(1/valve__rho)*(valve__chamber__e**2 + valve__p_t**2)**(-0.25)*(valve__a_u + valve__w_s*(valve__X_s - valve__x_s))
     valve__pipe__f = valve__pipe__p/valve__I_l
     valve__b23__f = valve__land_sup__f - valve__land_vent__f - valve__pipe__f
     valve__pipe_r__e = valve__R_l*valve__pipe__f
@@ -554,7 +555,7 @@ def energies(t, _X, _U, p):
     t = numpy.asarray(t, dtype=float)
     _X = numpy.asarray(_X, dtype=float).reshape(19, -1)
     engine__p, shaft__q, car__p, valve__coil_l__p, valve__plunger__p, valve__plunger_spring__q, valve__cav_s__q, valve__spool__p, valve__spool_spring__q, valve__chamber__q, valve__pipe__p, valve__cavity__q, valve__piston__p, valve__pack__q, tr__shafts__u__p, tr__shafts__d__p, tr__mesh_2__q, tr__mesh_3__q, duty_r__y = _X
-    m, g, c_a, f_r, v_eps, r_w, i_fd, J_e, T_max, b_f, K_t, R_t, n_fc, mu_cl, r_cl, w_cl, t_shift, N_rel, T_dog, D_on, D_apply, T_release, T_apply, tau_dog, w_lock, valve__V_s, valve__R_c, valve__L_c, valve__K_f, valve__m_p, valve__k_p, valve__b_p, valve__X_p, valve__w_p, valve__X_s, valve__w_s, valve__a_u, valve__C_d, valve__rho, valve__beta, valve__V_s_ch, valve__V_c_ch, valve__V_cl, valve__A_s, valve__k_s, valve__m_s, valve__b_s, valve__I_l, valve__R_l, valve__R_leak, valve__p_vap, valve__k_vap, valve__A_p, valve__m_c, valve__k_c, valve__x_0, valve__F_r0, valve__k_r, valve__k_stop, valve__b_c, tr__J_u, tr__J_d, tr__n_low, tr__n_2, tr__n_3, tr__n_high, tr__n_rev, tr__K_m, tr__R_m, tr__n_f, tr__mu_c, tr__r_m, tr__w_c = p
+    m, g, c_a, f_r, v_eps, r_w, i_fd, J_e, T_max, b_f, K_t, R_t, n_fc, mu_cl, r_cl, w_cl, t_shift, N_rel, T_dog, D_on, D_apply, T_release, T_apply, tau_dog, w_lock, valve__V_s, valve__R_c, valve__L_c, valve__K_f, valve__m_p, valve__k_p, valve__b_p, valve__X_p, valve__w_p, valve__X_s, valve__w_s, valve__a_u, valve__p_t, valve__C_d, valve__rho, valve__beta, valve__V_s_ch, valve__V_c_ch, valve__V_cl, valve__A_s, valve__k_s, valve__m_s, valve__b_s, valve__I_l, valve__R_l, valve__R_leak, valve__p_vap, valve__k_vap, valve__A_p, valve__m_c, valve__k_c, valve__x_0, valve__F_r0, valve__k_r, valve__k_stop, valve__b_c, tr__J_u, tr__J_d, tr__n_low, tr__n_2, tr__n_3, tr__n_high, tr__n_rev, tr__K_m, tr__R_m, tr__n_f, tr__mu_c, tr__r_m, tr__w_c = p
     _full = numpy.ones_like(t)
     return {
         'engine': _full * ((1/2)*engine__p**2/J_e),
@@ -584,7 +585,7 @@ def powers(t, _X, _U, p):
     _U = numpy.asarray(_U, dtype=float).reshape(10, -1)
     engine__p, shaft__q, car__p, valve__coil_l__p, valve__plunger__p, valve__plunger_spring__q, valve__cav_s__q, valve__spool__p, valve__spool_spring__q, valve__chamber__q, valve__pipe__p, valve__cavity__q, valve__piston__p, valve__pack__q, tr__shafts__u__p, tr__shafts__d__p, tr__mesh_2__q, tr__mesh_3__q, duty_r__y = _X
     thr, valve__P_line, tr__N_low, tr__N_high, tr__N_rev, duty, dog, cut, phase, t_neutral = _U
-    m, g, c_a, f_r, v_eps, r_w, i_fd, J_e, T_max, b_f, K_t, R_t, n_fc, mu_cl, r_cl, w_cl, t_shift, N_rel, T_dog, D_on, D_apply, T_release, T_apply, tau_dog, w_lock, valve__V_s, valve__R_c, valve__L_c, valve__K_f, valve__m_p, valve__k_p, valve__b_p, valve__X_p, valve__w_p, valve__X_s, valve__w_s, valve__a_u, valve__C_d, valve__rho, valve__beta, valve__V_s_ch, valve__V_c_ch, valve__V_cl, valve__A_s, valve__k_s, valve__m_s, valve__b_s, valve__I_l, valve__R_l, valve__R_leak, valve__p_vap, valve__k_vap, valve__A_p, valve__m_c, valve__k_c, valve__x_0, valve__F_r0, valve__k_r, valve__k_stop, valve__b_c, tr__J_u, tr__J_d, tr__n_low, tr__n_2, tr__n_3, tr__n_high, tr__n_rev, tr__K_m, tr__R_m, tr__n_f, tr__mu_c, tr__r_m, tr__w_c = p
+    m, g, c_a, f_r, v_eps, r_w, i_fd, J_e, T_max, b_f, K_t, R_t, n_fc, mu_cl, r_cl, w_cl, t_shift, N_rel, T_dog, D_on, D_apply, T_release, T_apply, tau_dog, w_lock, valve__V_s, valve__R_c, valve__L_c, valve__K_f, valve__m_p, valve__k_p, valve__b_p, valve__X_p, valve__w_p, valve__X_s, valve__w_s, valve__a_u, valve__p_t, valve__C_d, valve__rho, valve__beta, valve__V_s_ch, valve__V_c_ch, valve__V_cl, valve__A_s, valve__k_s, valve__m_s, valve__b_s, valve__I_l, valve__R_l, valve__R_leak, valve__p_vap, valve__k_vap, valve__A_p, valve__m_c, valve__k_c, valve__x_0, valve__F_r0, valve__k_r, valve__k_stop, valve__b_c, tr__J_u, tr__J_d, tr__n_low, tr__n_2, tr__n_3, tr__n_high, tr__n_rev, tr__K_m, tr__R_m, tr__n_f, tr__mu_c, tr__r_m, tr__w_c = p
     _full = numpy.ones_like(t)
     engine__f = engine__p/J_e
     tau_e = -b_f*engine__f + T_max*thr*(1 - cut)
@@ -607,16 +608,16 @@ def powers(t, _X, _U, p):
     valve__cav_s__e = valve__beta*valve__cav_s__q/valve__V_s_ch
     valve__b11__e = valve__P_line - valve__cav_s__e
     valve__x_p = functools.reduce(numpy.minimum, [valve__X_p, functools.reduce(numpy.maximum, [0, valve__plunger_spring__q])])
-    valve__o_sup__f = valve__C_d*numpy.sqrt(2)*numpy.sqrt(1/valve__rho)*numpy.sqrt(abs(valve__b11__e))*(valve__a_u + valve__w_p*valve__x_p)*numpy.sign(valve__b11__e)
+    valve__o_sup__f = valve__C_d*valve__b11__e*numpy.sqrt(2)*numpy.sqrt(1/valve__rho)*(valve__b11__e**2 + valve__p_t**2)**(-0.25)*(valve__a_u + valve__w_p*valve__x_p)
     valve__chamber__e = valve__beta*valve__chamber__q/valve__V_c_ch
     valve__b21__e = valve__P_line - valve__chamber__e
     valve__x_s = functools.reduce(numpy.minimum, [valve__X_s, functools.reduce(numpy.maximum, [0, valve__spool_spring__q])])
-    valve__land_sup__f = valve__C_d*numpy.sqrt(2)*numpy.sqrt(1/valve__rho)*numpy.sqrt(abs(valve__b21__e))*(valve__a_u + valve__w_s*valve__x_s)*numpy.sign(valve__b21__e)
+    valve__land_sup__f = valve__C_d*valve__b21__e*numpy.sqrt(2)*numpy.sqrt(1/valve__rho)*(valve__b21__e**2 + valve__p_t**2)**(-0.25)*(valve__a_u + valve__w_s*valve__x_s)
     valve__b9__f = valve__land_sup__f + valve__o_sup__f
-    valve__o_dr__f = valve__C_d*numpy.sqrt(2)*numpy.sqrt(1/valve__rho)*numpy.sqrt(abs(valve__cav_s__e))*(valve__a_u + valve__w_p*(valve__X_p - valve__x_p))*numpy.sign(valve__cav_s__e)
+    valve__o_dr__f = valve__C_d*valve__cav_s__e*numpy.sqrt(2)*numpy.sqrt(1/valve__rho)*(valve__cav_s__e**2 + valve__p_t**2)**(-0.25)*(valve__a_u + valve__w_p*(valve__X_p - valve__x_p))
     valve__spool__f = valve__spool__p/valve__m_s
     valve__spool_damper__e = valve__b_s*valve__spool__f
-    valve__land_vent__f = valve__C_d*numpy.sqrt(2)*numpy.sqrt(1/valve__rho)*numpy.sqrt(abs(valve__chamber__e))*(valve__a_u + valve__w_s*(valve__X_s - valve__x_s))*numpy.sign(valve__chamber__e)
+    valve__land_vent__f = valve__C_d*valve__chamber__e*numpy.sqrt(2)*numpy.sqrt(1/valve__rho)*(valve__chamber__e**2 + valve__p_t**2)**(-0.25)*(valve__a_u + valve__w_s*(valve__X_s - valve__x_s))
     valve__pipe__f = valve__pipe__p/valve__I_l
     valve__pipe_r__e = valve__R_l*valve__pipe__f
     valve__cavity__e = valve__beta*valve__cavity__q/valve__V_cl + valve__beta*(-1 + 1/valve__k_vap)*(functools.reduce(numpy.minimum, [0, valve__cavity__q - valve__V_cl*valve__p_vap/valve__beta]))/valve__V_cl
@@ -679,7 +680,7 @@ def audit_jac_values(t, x, u, p):
     """∂(supplied, dissipated power)/∂x: the nonzero entries in the CSC order of AUDIT_JAC_INDPTR, AUDIT_JAC_INDICES."""
     engine__p, _, car__p, valve__coil_l__p, valve__plunger__p, valve__plunger_spring__q, valve__cav_s__q, valve__spool__p, valve__spool_spring__q, valve__chamber__q, valve__pipe__p, valve__cavity__q, valve__piston__p, valve__pack__q, tr__shafts__u__p, tr__shafts__d__p, _, _, duty_r__y = x
     thr, valve__P_line, tr__N_low, tr__N_high, tr__N_rev, _, dog, cut, _, _ = u
-    m, g, c_a, f_r, v_eps, r_w, i_fd, J_e, T_max, b_f, _, R_t, n_fc, mu_cl, r_cl, w_cl, _, _, _, _, _, _, _, _, _, valve__V_s, valve__R_c, valve__L_c, _, valve__m_p, _, valve__b_p, valve__X_p, valve__w_p, valve__X_s, valve__w_s, valve__a_u, valve__C_d, valve__rho, valve__beta, valve__V_s_ch, valve__V_c_ch, valve__V_cl, _, _, valve__m_s, valve__b_s, valve__I_l, valve__R_l, valve__R_leak, valve__p_vap, valve__k_vap, _, valve__m_c, valve__k_c, valve__x_0, _, _, _, valve__b_c, tr__J_u, tr__J_d, tr__n_low, tr__n_2, tr__n_3, tr__n_high, tr__n_rev, _, tr__R_m, tr__n_f, tr__mu_c, tr__r_m, tr__w_c = p
+    m, g, c_a, f_r, v_eps, r_w, i_fd, J_e, T_max, b_f, _, R_t, n_fc, mu_cl, r_cl, w_cl, _, _, _, _, _, _, _, _, _, valve__V_s, valve__R_c, valve__L_c, _, valve__m_p, _, valve__b_p, valve__X_p, valve__w_p, valve__X_s, valve__w_s, valve__a_u, valve__p_t, valve__C_d, valve__rho, valve__beta, valve__V_s_ch, valve__V_c_ch, valve__V_cl, _, _, valve__m_s, valve__b_s, valve__I_l, valve__R_l, valve__R_leak, valve__p_vap, valve__k_vap, _, valve__m_c, valve__k_c, valve__x_0, _, _, _, valve__b_c, tr__J_u, tr__J_d, tr__n_low, tr__n_2, tr__n_3, tr__n_high, tr__n_rev, _, tr__R_m, tr__n_f, tr__mu_c, tr__r_m, tr__w_c = p
     engine__f = engine__p/J_e
     _d0_engine__f = 1/J_e
     tau_e = -b_f*engine__f + T_max*thr*(1 - cut)
@@ -721,27 +722,27 @@ def audit_jac_values(t, x, u, p):
     valve__b11__e = valve__P_line - valve__cav_s__e
     valve__x_p = min(valve__X_p, max(0, valve__plunger_spring__q))
     _d5_valve__x_p = ((0) if (valve__X_p <= max(0, valve__plunger_spring__q)) else (((0) if (valve__plunger_spring__q <= 0) else (1))))
-    valve__o_sup__f = valve__C_d*math.sqrt(2)*math.sqrt(1/valve__rho)*math.sqrt(abs(valve__b11__e))*(valve__a_u + valve__w_p*valve__x_p)*_sign(valve__b11__e)
-    _d5_valve__o_sup__f = _d5_valve__x_p*valve__C_d*valve__w_p*math.sqrt(2)*math.sqrt(1/valve__rho)*math.sqrt(abs(valve__b11__e))*_sign(valve__b11__e)
-    _d6_valve__o_sup__f = -_d6_valve__cav_s__e*valve__C_d*math.sqrt(2)*math.sqrt(1/valve__rho)*(valve__a_u + valve__w_p*valve__x_p)*((((1/2)*_sign(valve__b11__e)/math.sqrt(abs(valve__b11__e))) if (abs(valve__b11__e) != 0) else (0)))*_sign(valve__b11__e)
+    valve__o_sup__f = valve__C_d*valve__b11__e*math.sqrt(2)*math.sqrt(1/valve__rho)*(valve__b11__e**2 + valve__p_t**2)**(-0.25)*(valve__a_u + valve__w_p*valve__x_p)
+    _d5_valve__o_sup__f = _d5_valve__x_p*valve__C_d*valve__b11__e*valve__w_p*math.sqrt(2)*math.sqrt(1/valve__rho)*(valve__b11__e**2 + valve__p_t**2)**(-0.25)
+    _d6_valve__o_sup__f = -_d6_valve__cav_s__e*(valve__C_d*math.sqrt(2)*math.sqrt(1/valve__rho)*(valve__b11__e**2 + valve__p_t**2)**(-0.25)*(valve__a_u + valve__w_p*valve__x_p) - 0.5*valve__C_d*math.sqrt(2)*valve__b11__e**2*math.sqrt(1/valve__rho)*(valve__b11__e**2 + valve__p_t**2)**(-1.25)*(valve__a_u + valve__w_p*valve__x_p))
     valve__chamber__e = valve__beta*valve__chamber__q/valve__V_c_ch
     _d9_valve__chamber__e = valve__beta/valve__V_c_ch
     valve__b21__e = valve__P_line - valve__chamber__e
     valve__x_s = min(valve__X_s, max(0, valve__spool_spring__q))
     _d8_valve__x_s = ((0) if (valve__X_s <= max(0, valve__spool_spring__q)) else (((0) if (valve__spool_spring__q <= 0) else (1))))
-    valve__land_sup__f = valve__C_d*math.sqrt(2)*math.sqrt(1/valve__rho)*math.sqrt(abs(valve__b21__e))*(valve__a_u + valve__w_s*valve__x_s)*_sign(valve__b21__e)
-    _d8_valve__land_sup__f = _d8_valve__x_s*valve__C_d*valve__w_s*math.sqrt(2)*math.sqrt(1/valve__rho)*math.sqrt(abs(valve__b21__e))*_sign(valve__b21__e)
-    _d9_valve__land_sup__f = -_d9_valve__chamber__e*valve__C_d*math.sqrt(2)*math.sqrt(1/valve__rho)*(valve__a_u + valve__w_s*valve__x_s)*((((1/2)*_sign(valve__b21__e)/math.sqrt(abs(valve__b21__e))) if (abs(valve__b21__e) != 0) else (0)))*_sign(valve__b21__e)
-    valve__o_dr__f = valve__C_d*math.sqrt(2)*math.sqrt(1/valve__rho)*math.sqrt(abs(valve__cav_s__e))*(valve__a_u + valve__w_p*(valve__X_p - valve__x_p))*_sign(valve__cav_s__e)
-    _d5_valve__o_dr__f = -_d5_valve__x_p*valve__C_d*valve__w_p*math.sqrt(2)*math.sqrt(1/valve__rho)*math.sqrt(abs(valve__cav_s__e))*_sign(valve__cav_s__e)
-    _d6_valve__o_dr__f = _d6_valve__cav_s__e*valve__C_d*math.sqrt(2)*math.sqrt(1/valve__rho)*(valve__a_u + valve__w_p*(valve__X_p - valve__x_p))*((((1/2)*_sign(valve__cav_s__e)/math.sqrt(abs(valve__cav_s__e))) if (abs(valve__cav_s__e) != 0) else (0)))*_sign(valve__cav_s__e)
+    valve__land_sup__f = valve__C_d*valve__b21__e*math.sqrt(2)*math.sqrt(1/valve__rho)*(valve__b21__e**2 + valve__p_t**2)**(-0.25)*(valve__a_u + valve__w_s*valve__x_s)
+    _d8_valve__land_sup__f = _d8_valve__x_s*valve__C_d*valve__b21__e*valve__w_s*math.sqrt(2)*math.sqrt(1/valve__rho)*(valve__b21__e**2 + valve__p_t**2)**(-0.25)
+    _d9_valve__land_sup__f = -_d9_valve__chamber__e*(valve__C_d*math.sqrt(2)*math.sqrt(1/valve__rho)*(valve__b21__e**2 + valve__p_t**2)**(-0.25)*(valve__a_u + valve__w_s*valve__x_s) - 0.5*valve__C_d*math.sqrt(2)*valve__b21__e**2*math.sqrt(1/valve__rho)*(valve__b21__e**2 + valve__p_t**2)**(-1.25)*(valve__a_u + valve__w_s*valve__x_s))
+    valve__o_dr__f = valve__C_d*valve__cav_s__e*math.sqrt(2)*math.sqrt(1/valve__rho)*(valve__cav_s__e**2 + valve__p_t**2)**(-0.25)*(valve__a_u + valve__w_p*(valve__X_p - valve__x_p))
+    _d5_valve__o_dr__f = -_d5_valve__x_p*valve__C_d*valve__cav_s__e*valve__w_p*math.sqrt(2)*math.sqrt(1/valve__rho)*(valve__cav_s__e**2 + valve__p_t**2)**(-0.25)
+    _d6_valve__o_dr__f = _d6_valve__cav_s__e*(valve__C_d*math.sqrt(2)*math.sqrt(1/valve__rho)*(valve__cav_s__e**2 + valve__p_t**2)**(-0.25)*(valve__a_u + valve__w_p*(valve__X_p - valve__x_p)) - 0.5*valve__C_d*math.sqrt(2)*valve__cav_s__e**2*math.sqrt(1/valve__rho)*(valve__cav_s__e**2 + valve__p_t**2)**(-1.25)*(valve__a_u + valve__w_p*(valve__X_p - valve__x_p)))
     valve__spool__f = valve__spool__p/valve__m_s
     _d7_valve__spool__f = 1/valve__m_s
     valve__spool_damper__e = valve__b_s*valve__spool__f
     _d7_valve__spool_damper__e = _d7_valve__spool__f*valve__b_s
-    valve__land_vent__f = valve__C_d*math.sqrt(2)*math.sqrt(1/valve__rho)*math.sqrt(abs(valve__chamber__e))*(valve__a_u + valve__w_s*(valve__X_s - valve__x_s))*_sign(valve__chamber__e)
-    _d8_valve__land_vent__f = -_d8_valve__x_s*valve__C_d*valve__w_s*math.sqrt(2)*math.sqrt(1/valve__rho)*math.sqrt(abs(valve__chamber__e))*_sign(valve__chamber__e)
-    _d9_valve__land_vent__f = _d9_valve__chamber__e*valve__C_d*math.sqrt(2)*math.sqrt(1/valve__rho)*(valve__a_u + valve__w_s*(valve__X_s - valve__x_s))*((((1/2)*_sign(valve__chamber__e)/math.sqrt(abs(valve__chamber__e))) if (abs(valve__chamber__e) != 0) else (0)))*_sign(valve__chamber__e)
+    valve__land_vent__f = valve__C_d*valve__chamber__e*math.sqrt(2)*math.sqrt(1/valve__rho)*(valve__chamber__e**2 + valve__p_t**2)**(-0.25)*(valve__a_u + valve__w_s*(valve__X_s - valve__x_s))
+    _d8_valve__land_vent__f = -_d8_valve__x_s*valve__C_d*valve__chamber__e*valve__w_s*math.sqrt(2)*math.sqrt(1/valve__rho)*(valve__chamber__e**2 + valve__p_t**2)**(-0.25)
+    _d9_valve__land_vent__f = _d9_valve__chamber__e*(valve__C_d*math.sqrt(2)*math.sqrt(1/valve__rho)*(valve__chamber__e**2 + valve__p_t**2)**(-0.25)*(valve__a_u + valve__w_s*(valve__X_s - valve__x_s)) - 0.5*valve__C_d*math.sqrt(2)*valve__chamber__e**2*math.sqrt(1/valve__rho)*(valve__chamber__e**2 + valve__p_t**2)**(-1.25)*(valve__a_u + valve__w_s*(valve__X_s - valve__x_s)))
     valve__pipe__f = valve__pipe__p/valve__I_l
     _d10_valve__pipe__f = 1/valve__I_l
     valve__pipe_r__e = valve__R_l*valve__pipe__f
@@ -809,7 +810,7 @@ def audit_powers(t, x, u, p):
     """(total power supplied by sources, total power dissipated by R elements)."""
     engine__p, _, car__p, valve__coil_l__p, valve__plunger__p, valve__plunger_spring__q, valve__cav_s__q, valve__spool__p, valve__spool_spring__q, valve__chamber__q, valve__pipe__p, valve__cavity__q, valve__piston__p, valve__pack__q, tr__shafts__u__p, tr__shafts__d__p, _, _, duty_r__y = x
     thr, valve__P_line, tr__N_low, tr__N_high, tr__N_rev, _, dog, cut, _, _ = u
-    m, g, c_a, f_r, v_eps, r_w, i_fd, J_e, T_max, b_f, _, R_t, n_fc, mu_cl, r_cl, w_cl, _, _, _, _, _, _, _, _, _, valve__V_s, valve__R_c, valve__L_c, _, valve__m_p, _, valve__b_p, valve__X_p, valve__w_p, valve__X_s, valve__w_s, valve__a_u, valve__C_d, valve__rho, valve__beta, valve__V_s_ch, valve__V_c_ch, valve__V_cl, _, _, valve__m_s, valve__b_s, valve__I_l, valve__R_l, valve__R_leak, valve__p_vap, valve__k_vap, _, valve__m_c, valve__k_c, valve__x_0, _, _, _, valve__b_c, tr__J_u, tr__J_d, tr__n_low, tr__n_2, tr__n_3, tr__n_high, tr__n_rev, _, tr__R_m, tr__n_f, tr__mu_c, tr__r_m, tr__w_c = p
+    m, g, c_a, f_r, v_eps, r_w, i_fd, J_e, T_max, b_f, _, R_t, n_fc, mu_cl, r_cl, w_cl, _, _, _, _, _, _, _, _, _, valve__V_s, valve__R_c, valve__L_c, _, valve__m_p, _, valve__b_p, valve__X_p, valve__w_p, valve__X_s, valve__w_s, valve__a_u, valve__p_t, valve__C_d, valve__rho, valve__beta, valve__V_s_ch, valve__V_c_ch, valve__V_cl, _, _, valve__m_s, valve__b_s, valve__I_l, valve__R_l, valve__R_leak, valve__p_vap, valve__k_vap, _, valve__m_c, valve__k_c, valve__x_0, _, _, _, valve__b_c, tr__J_u, tr__J_d, tr__n_low, tr__n_2, tr__n_3, tr__n_high, tr__n_rev, _, tr__R_m, tr__n_f, tr__mu_c, tr__r_m, tr__w_c = p
     engine__f = engine__p/J_e
     tau_e = -b_f*engine__f + T_max*thr*(1 - cut)
     tr__shafts__u__f = tr__shafts__u__p/tr__J_u
@@ -831,16 +832,16 @@ def audit_powers(t, x, u, p):
     valve__cav_s__e = valve__beta*valve__cav_s__q/valve__V_s_ch
     valve__b11__e = valve__P_line - valve__cav_s__e
     valve__x_p = min(valve__X_p, max(0, valve__plunger_spring__q))
-    valve__o_sup__f = valve__C_d*math.sqrt(2)*math.sqrt(1/valve__rho)*math.sqrt(abs(valve__b11__e))*(valve__a_u + valve__w_p*valve__x_p)*_sign(valve__b11__e)
+    valve__o_sup__f = valve__C_d*valve__b11__e*math.sqrt(2)*math.sqrt(1/valve__rho)*(valve__b11__e**2 + valve__p_t**2)**(-0.25)*(valve__a_u + valve__w_p*valve__x_p)
     valve__chamber__e = valve__beta*valve__chamber__q/valve__V_c_ch
     valve__b21__e = valve__P_line - valve__chamber__e
     valve__x_s = min(valve__X_s, max(0, valve__spool_spring__q))
-    valve__land_sup__f = valve__C_d*math.sqrt(2)*math.sqrt(1/valve__rho)*math.sqrt(abs(valve__b21__e))*(valve__a_u + valve__w_s*valve__x_s)*_sign(valve__b21__e)
+    valve__land_sup__f = valve__C_d*valve__b21__e*math.sqrt(2)*math.sqrt(1/valve__rho)*(valve__b21__e**2 + valve__p_t**2)**(-0.25)*(valve__a_u + valve__w_s*valve__x_s)
     valve__b9__f = valve__land_sup__f + valve__o_sup__f
-    valve__o_dr__f = valve__C_d*math.sqrt(2)*math.sqrt(1/valve__rho)*math.sqrt(abs(valve__cav_s__e))*(valve__a_u + valve__w_p*(valve__X_p - valve__x_p))*_sign(valve__cav_s__e)
+    valve__o_dr__f = valve__C_d*valve__cav_s__e*math.sqrt(2)*math.sqrt(1/valve__rho)*(valve__cav_s__e**2 + valve__p_t**2)**(-0.25)*(valve__a_u + valve__w_p*(valve__X_p - valve__x_p))
     valve__spool__f = valve__spool__p/valve__m_s
     valve__spool_damper__e = valve__b_s*valve__spool__f
-    valve__land_vent__f = valve__C_d*math.sqrt(2)*math.sqrt(1/valve__rho)*math.sqrt(abs(valve__chamber__e))*(valve__a_u + valve__w_s*(valve__X_s - valve__x_s))*_sign(valve__chamber__e)
+    valve__land_vent__f = valve__C_d*valve__chamber__e*math.sqrt(2)*math.sqrt(1/valve__rho)*(valve__chamber__e**2 + valve__p_t**2)**(-0.25)*(valve__a_u + valve__w_s*(valve__X_s - valve__x_s))
     valve__pipe__f = valve__pipe__p/valve__I_l
     valve__pipe_r__e = valve__R_l*valve__pipe__f
     valve__cavity__e = valve__beta*valve__cavity__q/valve__V_cl + valve__beta*(-1 + 1/valve__k_vap)*(min(0, valve__cavity__q - valve__V_cl*valve__p_vap/valve__beta))/valve__V_cl
@@ -879,7 +880,7 @@ def event_guards(t, x, u, p):
     """Zero-crossing functions of the events, in EVENTS order."""
     engine__p, _, _, _, _, _, _, _, _, _, _, _, _, valve__pack__q, tr__shafts__u__p, _, tr__mesh_2__q, _, _ = x
     _, _, _, _, _, _, _, _, _, t_neutral = u
-    _, _, _, _, _, _, _, J_e, _, _, _, _, _, _, _, _, t_shift, N_rel, T_dog, _, _, _, _, tau_dog, w_lock, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, valve__k_c, valve__x_0, _, _, _, _, tr__J_u, _, _, _, _, _, _, tr__K_m, _, _, _, _, _ = p
+    _, _, _, _, _, _, _, J_e, _, _, _, _, _, _, _, _, t_shift, N_rel, T_dog, _, _, _, _, tau_dog, w_lock, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, valve__k_c, valve__x_0, _, _, _, _, tr__J_u, _, _, _, _, _, _, tr__K_m, _, _, _, _, _ = p
     engine__f = engine__p/J_e
     tr__shafts__u__f = tr__shafts__u__p/tr__J_u
     b4__f = engine__f - tr__shafts__u__f
@@ -892,7 +893,7 @@ def event_0(t, x, u, p):
     """Event 'shift_start': new values of phase, duty, cut."""
     _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _ = x
     _, _, _, _, _, _, _, _, _, _ = u
-    _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _ = p
+    _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _ = p
     return (1, 0, 1)
 
 
@@ -900,7 +901,7 @@ def event_1(t, x, u, p):
     """Event 'released': new values of dog, t_neutral, phase."""
     _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _ = x
     _, _, _, _, _, _, dog, _, phase, t_neutral = u
-    _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _ = p
+    _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _ = p
     return (((0) if (phase > 0.5) and (phase < 1.5) else (dog)), ((t) if (phase > 0.5) and (phase < 1.5) else (t_neutral)), ((2) if (phase > 0.5) and (phase < 1.5) else (phase)))
 
 
@@ -908,7 +909,7 @@ def event_2(t, x, u, p):
     """Event 'dog_in': new values of dog, duty, phase."""
     _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _ = x
     _, _, _, _, _, _, _, _, _, _ = u
-    _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, D_apply, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _ = p
+    _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, D_apply, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _ = p
     return (1, D_apply, 3)
 
 
@@ -916,5 +917,5 @@ def event_3(t, x, u, p):
     """Event 'locked': new values of duty, cut, phase."""
     _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _ = x
     _, _, _, _, _, duty, _, cut, phase, _ = u
-    _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, D_on, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _ = p
+    _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, D_on, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _ = p
     return (((D_on) if (phase > 2.5) and (phase < 3.5) else (duty)), ((0) if (phase > 2.5) and (phase < 3.5) else (cut)), ((4) if (phase > 2.5) and (phase < 3.5) else (phase)))
