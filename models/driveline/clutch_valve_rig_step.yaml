@@ -2,6 +2,7 @@
 # Duty-cycle steps of the PWM valve on the clutch slip bench: D = 0.3 from the start
 # (the cavity fills from empty), 0.5 at 0.25 s and 0.7 at 0.5 s. Each level settles to the
 # orifice bridges' steady pressure (tests/validation/test_clutch_pressure_valve.py).
+# Plot: bgc plot outputs/clutch_valve_rig_step.h5 duty valve.cavity.e valve.cav_s.e clutch.e -o valve_step.png
 bgc: 1
 scenario: clutch_valve_rig_step
 model: clutch_valve_rig.yaml

@@ -5,6 +5,12 @@
 # the valve at its steady state for D = 0.7 (pilot 835.1 kPa, spool chamber 961.7 kPa,
 # clutch 961.6 kPa: the orifice-bridge values of tests/validation/test_clutch_pressure_valve.py),
 # the meshes and the propeller shaft loaded by about 150 N·m.
+# Plots (speeds; clutch pressure; propeller shaft spring torque and clutch torque):
+#   bgc simulate models/driveline/dog_shift_driveline_upshift.yaml -o outputs/upshift.h5
+#   bgc plot outputs/upshift.h5 engine.f tr.shafts.u.f tr.shafts.d.f valve.cavity.e shaft.e clutch.e --from 0.3 --to 1.2 -o outputs/upshift.png
+# What they show: the torque hole while the clutch is open (0.55-0.66 s), the dog clash when
+# 3rd engages with the free input shaft 40 rad/s above its synchronous speed (0.605 s), the
+# clutch refilling its clearance before it grips (0.62-0.66 s), and the re-engagement shock.
 bgc: 1
 scenario: dog_shift_driveline_upshift
 model: dog_shift_driveline.yaml
