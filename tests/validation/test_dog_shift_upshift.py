@@ -39,7 +39,7 @@ def params(r):
 
 def test_energy_audit_closes(run):
     """Engine, coil and line work = stored change + dissipation, to 1e-9 of the work (bgc's
-    audit at rtol 1e-6; measured 1.3e-11). The dog switches the TF moduli, which conserve
+    audit at rtol 1e-6; measured 1.9e-11). The dog switches the TF moduli, which conserve
     power at every instant, so nothing is lost at the switches."""
     assert run.energy_balance["supplied"] > 1e4
     assert run.energy_balance["relative_residual"] < 1e-9
