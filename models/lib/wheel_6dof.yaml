@@ -1,22 +1,26 @@
 # yaml-language-server: $schema=../../schemas/bgc-model.schema.json
 # 6-DOF wheel with tyre (library submodel), §1.5, Fig. 6.7.
 #
-# Frames. Body axes (x forward, y left, z up) at the hub; the wheel frame is the body
-# frame turned by the steer angle delta about z (positive to the left). The road is taken
-# parallel to the body's x-y plane (roll and pitch of a passenger car stay below a few
-# degrees; the tyre forces are applied in body axes).
+# Frames. Body axes (x forward, y left, z up) at the hub. The level frame is the body
+# frame turned back by the body's roll phi and pitch theta (inputs; Cardan z-y-x as in
+# rigid_body_6dof.yaml): x, y horizontal along the body's heading, z = inertial Z, the
+# road normal. The wheel frame is the level frame turned by the steer angle delta about
+# the vertical (positive to the left; the kingpin is taken vertical).
 #
 # Structure:
 #   vh (3-vector 1-junction): wheel-centre velocity in body axes; M (I, unsprung mass
 #     m_w): its momentum. ring_x/y/z: the translational Euler ring of the wheel mass
 #     carried by the rotating body (MGY, moduli m_w*w_k with the body rates as inputs
 #     w_x, w_y, w_z), so dp/dt = F - w x p as for the body (power-conserving).
-#   tyre_k, tyre_d (C, R on vh.z): tyre vertical stiffness and damping to the road (road
-#     at rest in body axes). tyre_k.q is the tyre extension, < 0 when loaded.
+#   level (3-vector MTF, body -> level frame), modulus Ry(theta) Rx(phi): velocities vl;
+#     its transpose brings the road forces back into body axes.
+#   weight (Se on vl.z): gravity on the unsprung mass, -m_w g along Z.
+#   tyre_k, tyre_d (C, R on vl.z): tyre vertical stiffness and damping to the flat road
+#     (at rest, Z = 0). tyre_k.q is the tyre extension, < 0 when loaded.
 #     Normal load F_z = max(-(tyre_k.e + tyre_d.e), 0) (the tyre cannot pull the road).
-#   steer_rot (2-vector MTF, body x-y -> wheel x-y), modulus R(-delta) =
+#   steer_rot (2-vector MTF, level x-y -> wheel x-y), modulus R(-delta) =
 #     [[cos d, sin d], [-sin d, cos d]]: wheel-frame velocities vt.x (along the wheel),
-#     vt.y (across it); its transpose rotates the tyre forces back into body axes.
+#     vt.y (across it); its transpose rotates the tyre forces back.
 #   j_w, spin (1-junction, I J_w): wheel spin omega (positive when rolling forward);
 #     the port `axle` takes drive and brake torques.
 #   j_st (1-junction, port `steer`): steer rate about the kingpin; the steer angle delta
@@ -40,7 +44,8 @@
 #   hub   — 3-vector, body axes: the wheel centre (`susp_fl.wheel -> wheel_fl.hub`); power in.
 #   axle  — spin axis: drive/brake torques (`diff.left -> wheel_rl.axle`); power in.
 #   steer — steer axis about the kingpin (`steer.left -> wheel_fl.steer`); power in.
-# Inputs w_x, w_y, w_z: the body's angular velocity (`body.H.z.f`), 0 by default.
+# Inputs w_x, w_y, w_z: the body's angular velocity (`body.H.z.f`); phi, theta: its roll
+# and pitch (`body.phi`); all 0 by default (a wheel on a body that does not turn).
 # Signals: F_x, F_y (wheel frame, on the wheel), F_z, delta, omega, slip_x
 # ((r_w omega - v_t)/v_ref, traction positive), alpha (atan of -v_n/v_ref: slip angle,
 # positive when the tyre pulls to the left).
@@ -57,6 +62,8 @@ inputs:
   w_x: {unit: rad/s, default: 0.0, description: "roll rate of the body carrying the wheel"}
   w_y: {unit: rad/s, default: 0.0, description: "pitch rate of the body carrying the wheel"}
   w_z: {unit: rad/s, default: 0.0, description: "yaw rate of the body carrying the wheel"}
+  phi:   {unit: rad, default: 0.0, description: "roll angle of the body carrying the wheel"}
+  theta: {unit: rad, default: 0.0, description: "pitch angle of the body carrying the wheel"}
 parameters:
   m_w:    {value: 40.0, unit: kg, description: "unsprung mass (wheel, hub, brake, half the links)", latex: "m_{w}",
            source: "typical passenger-car corner, 35-45 kg (Gillespie, Fundamentals of Vehicle Dynamics, SAE 1992, ch. 5)"}
@@ -78,6 +85,7 @@ parameters:
            source: "modelling choice, as models/braking/bicycle_abs.yaml"}
   t_p:    {value: 0.03, unit: m, description: "pneumatic trail (self-aligning moment -t_p F_y)",
            source: "Gillespie, Fundamentals of Vehicle Dynamics: a few centimetres at small slip angles"}
+  g:      {value: 9.81, unit: m/s^2, description: "gravitational acceleration", source: "standard gravity"}
   d_king: {value: 5.0, unit: N*m*s/rad, description: "kingpin (steer axis) damping", source: "modelling choice"}
 signals:
   F_z:   {type: function, expr: "max(-(tyre_k.e + tyre_d.e), 0)", description: "tyre normal load (N)"}
@@ -94,6 +102,12 @@ elements:
   ring_x: {type: MGY, modulus: "m_w*w_x", description: "wheel mass carried by the rotating body: couples vh.z and vh.y"}
   ring_y: {type: MGY, modulus: "m_w*w_y", description: "couples vh.x and vh.z"}
   ring_z: {type: MGY, modulus: "m_w*w_z", description: "couples vh.y and vh.x"}
+  level: {type: MTF, dim: 3, description: "body -> level frame: Ry(theta) Rx(phi)",
+          ratio: [["cos(theta)", "sin(theta)*sin(phi)", "sin(theta)*cos(phi)"],
+                  [0, "cos(phi)", "-sin(phi)"],
+                  ["-sin(theta)", "cos(theta)*sin(phi)", "cos(theta)*cos(phi)"]]}
+  vl:  {type: "1", dim: 3, description: "wheel-centre velocity, level frame (z = inertial Z)"}
+  weight: {type: Se, effort: "-m_w*g", description: "gravity on the unsprung mass"}
   tyre_k: {type: C, stiffness: k_t, description: "tyre vertical stiffness"}
   tyre_d: {type: R, resistance: d_t, description: "tyre vertical damping"}
   steer_rot: {type: MTF, dim: 2, ratio: [["cos(delta)", "sin(delta)"], ["-sin(delta)", "cos(delta)"]],
@@ -120,10 +134,13 @@ bonds:
   - ring_y.out -> vh.z
   - vh.y -> ring_z.in
   - ring_z.out -> vh.x
-  - vh.z -> tyre_k
-  - vh.z -> tyre_d
-  - vh.x -> steer_rot.in.x
-  - vh.y -> steer_rot.in.y
+  - vh -> level.in
+  - level.out -> vl
+  - weight -> vl.z
+  - vl.z -> tyre_k
+  - vl.z -> tyre_d
+  - vl.x -> steer_rot.in.x
+  - vl.y -> steer_rot.in.y
   - steer_rot.out -> vt
   - vt.x -> tyre.t
   - vt.y -> tyre.n

@@ -8,7 +8,8 @@ velocities of the hub, ω the spin and F_z the tyre load:
     μ = D sin(C atan(Bσ − E(Bσ − atan Bσ)))        (magic formula, Eq. 6.3)
     F_x = −F_z μ s_t/v_s,  F_y = −F_z μ v_n/v_s     (on the wheel, wheel frame)
 
-and Newton in body axes: dp/dt = R(δ)(F_x, F_y) + hub force, dp_z/dt = F_z − F_load
+and Newton in body axes (level with the road here): dp/dt = R(δ)(F_x, F_y) + hub force,
+dp_z/dt = F_z − F_load − m_w g
 (tyre spring and damper), J dω/dt = T − r F_x.
 """
 from __future__ import annotations
@@ -53,7 +54,7 @@ def test_slip_force_curve_is_the_closed_form(generated):
             mu = magic(v_s / max(v_t, w["v_eps"]), B, C, D, E)
             Fx, Fy = -Fz * mu * s_t / v_s, -Fz * mu * v_n / v_s
             Fb = np.array([[cd, -sd], [sd, cd]]) @ np.array([Fx, Fy])
-            want = {"wheel.M.x.p": Fb[0], "wheel.M.y.p": Fb[1], "wheel.M.z.p": Fz - F_load,
+            want = {"wheel.M.x.p": Fb[0], "wheel.M.y.p": Fb[1], "wheel.M.z.p": Fz - F_load - w["m_w"] * w["g"],
                     "wheel.tyre_k.q": vz, "wheel.spin.p": -r * Fx, "wheel.delta.x": 0.0}
             scale = max(abs(v) for v in want.values())
             for k in want:
