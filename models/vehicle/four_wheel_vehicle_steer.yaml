@@ -1,0 +1,34 @@
+# yaml-language-server: $schema=../../schemas/bgc-scenario.schema.json
+# Scenario A of §1.15.1, steering response: straight run at the set speed 50 km/h
+# (13.88 m/s), at t = 12 s the road-wheel angle is raised to 0.1 rad (steering wheel
+# 2.5 rad with the 25:1 ratio, ramped over 0.2 s) and held. The run starts at the set
+# speed with the wheels rolling and the springs and tyres at their static deflections
+# (axle loads m_s g b/L, m_s g a/L plus the unsprung masses), so the straight run is
+# steady well before 12 s.
+bgc: 1
+scenario: four_wheel_vehicle_steer
+model: four_wheel_vehicle.yaml
+description: "Scenario A (§1.15.1): 50 km/h straight, 0.1 rad road-wheel angle from t = 12 s"
+inputs:
+  delta_sw: {type: ramp, start: 12.0, slope: 12.5, stop: 12.2}
+initial:
+  body.P.x.p: "m_s*13.88"
+  wheel_fl.M.x.p: "m_w*13.88"
+  wheel_fr.M.x.p: "m_w*13.88"
+  wheel_rl.M.x.p: "m_w*13.88"
+  wheel_rr.M.x.p: "m_w*13.88"
+  wheel_fl.spin.p: "wheel_fl.J_w*13.88/r_w"
+  wheel_fr.spin.p: "wheel_fr.J_w*13.88/r_w"
+  wheel_rl.spin.p: "wheel_rl.J_w*13.88/r_w"
+  wheel_rr.spin.p: "wheel_rr.J_w*13.88/r_w"
+  susp_fl.K.z.q: "-m_s*9.81*b/(2*L)/k_f"
+  susp_fr.K.z.q: "-m_s*9.81*b/(2*L)/k_f"
+  susp_rl.K.z.q: "-m_s*9.81*a/(2*L)/k_r"
+  susp_rr.K.z.q: "-m_s*9.81*a/(2*L)/k_r"
+  wheel_fl.tyre_k.q: "-(m_s*b/(2*L) + m_w)*9.81/wheel_fl.k_t"
+  wheel_fr.tyre_k.q: "-(m_s*b/(2*L) + m_w)*9.81/wheel_fr.k_t"
+  wheel_rl.tyre_k.q: "-(m_s*a/(2*L) + m_w)*9.81/wheel_rl.k_t"
+  wheel_rr.tyre_k.q: "-(m_s*a/(2*L) + m_w)*9.81/wheel_rr.k_t"
+time: {end: 30.0, dt: 0.01}
+solver: {method: Radau, rtol: 1.0e-6, atol: 1.0e-8}
+record: [states, signals, powers, energies]
