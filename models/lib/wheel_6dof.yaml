@@ -90,6 +90,9 @@ parameters:
 signals:
   F_z:   {type: function, expr: "max(-(tyre_k.e + tyre_d.e), 0)", description: "tyre normal load (N)"}
   v_ref: {type: function, expr: "max(tyre.t.f, v_eps)", description: "reference speed of the slips"}
+  v_s:   {type: function, expr: "sqrt((tyre.t.f - r_w*spin.f)**2 + tyre.n.f**2 + vs_eps**2)",
+          description: "sliding speed of the contact patch (regularised)"}
+  mu:    {type: function, expr: "magic_formula(v_s/v_ref, B, C, D, E)", description: "friction coefficient at the resultant slip"}
   slip_x: {type: function, expr: "(r_w*spin.f - tyre.t.f)/v_ref", description: "longitudinal slip, traction positive"}
   alpha: {type: function, expr: "atan(-tyre.n.f/v_ref)", description: "slip angle (rad), positive when the tyre pulls left"}
   F_x:   {type: function, expr: "-tyre.t.e", description: "longitudinal tyre force on the wheel (wheel frame)"}
@@ -119,10 +122,7 @@ elements:
     type: RF
     ports: [t, n, w]
     description: "composite-slip magic-formula tyre: -F_x, -F_y on the wheel centre, r_w F_x on the spin"
-    effort:
-      t: "F_z*magic_formula(sqrt((f_t - r_w*f_w)**2 + f_n**2 + vs_eps**2)/max(f_t, v_eps), B, C, D, E)*(f_t - r_w*f_w)/sqrt((f_t - r_w*f_w)**2 + f_n**2 + vs_eps**2)"
-      n: "F_z*magic_formula(sqrt((f_t - r_w*f_w)**2 + f_n**2 + vs_eps**2)/max(f_t, v_eps), B, C, D, E)*f_n/sqrt((f_t - r_w*f_w)**2 + f_n**2 + vs_eps**2)"
-      w: "-r_w*F_z*magic_formula(sqrt((f_t - r_w*f_w)**2 + f_n**2 + vs_eps**2)/max(f_t, v_eps), B, C, D, E)*(f_t - r_w*f_w)/sqrt((f_t - r_w*f_w)**2 + f_n**2 + vs_eps**2)"
+    effort: {t: "F_z*mu*(f_t - r_w*f_w)/v_s", n: "F_z*mu*f_n/v_s", w: "-r_w*F_z*mu*(f_t - r_w*f_w)/v_s"}
   j_st:  {type: "1", description: "steer rate about the kingpin"}
   king:  {type: R, resistance: d_king, description: "kingpin damping"}
   align: {type: MSe, effort: "-t_p*F_y", description: "self-aligning moment of the tyre on the steer axis"}

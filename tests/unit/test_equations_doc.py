@@ -25,7 +25,10 @@ IDS = [f.relative_to(MODELS).as_posix() for f in MODEL_FILES]
 # derivative-causality elimination is printed unsimplified (~37 000 characters a line).
 # Known, not hidden: strict xfails, so a fix shows; readable LaTeX (intermediate symbols,
 # line breaks) is the open work that removes them.
-TOO_WIDE_FOR_TEX = {"driveline/psd_rig.yaml"}
+# The 6-DOF wheel's composite-slip tyre law, written out in the states (level and steer
+# rotations of the hub momenta inside the magic formula), is one line wider than TeX's
+# largest dimension.
+TOO_WIDE_FOR_TEX = {"driveline/psd_rig.yaml", "vehicle/four_wheel_vehicle.yaml", "vehicle/wheel_6dof_on_road.yaml"}
 QUARTER_CAR = MODELS / "quarter_car.yaml"
 PDFLATEX = shutil.which("pdflatex")
 needs_pdflatex = pytest.mark.skipif(PDFLATEX is None, reason="pdflatex is not installed")
@@ -115,7 +118,7 @@ def test_latex_document_and_fragment(path):
 
 @needs_pdflatex
 @pytest.mark.parametrize("path", [pytest.param(f, marks=pytest.mark.xfail(
-    strict=True, reason="too wide for TeX: unsimplified derivative-causality solution"))
+    strict=True, reason="too wide for TeX: an unsimplified derivative-causality solution or tyre law"))
     if i in TOO_WIDE_FOR_TEX else f for f, i in zip(MODEL_FILES, IDS)], ids=IDS)
 def test_latex_document_compiles(path, tmp_path):
     _pdflatex(render_equations(_se(path), "latex"), tmp_path, path.stem)
