@@ -4,6 +4,9 @@
 # (Road vehicles - Lateral transient response test methods), steering-wheel amplitude
 # 100 degrees (1.7453 rad; 0.0698 rad at the road wheels with the 25:1 ratio), 0.5 Hz,
 # from t = 2 s on, the speed controller holding 13.88 m/s. Starts as scenario A.
+# Response: yaw rate ±0.298 rad/s, lateral acceleration up to 3.98 m/s^2, steering-wheel
+# angle within ±99.3° (the driver's arm), speed above 13.839 m/s.
+# Yaw-rate plot: bgc plot OUT.h5 yaw_rate delta_sw.
 bgc: 1
 scenario: four_wheel_vehicle_slalom
 model: four_wheel_vehicle.yaml
@@ -30,4 +33,4 @@ initial:
   wheel_rr.tyre_k.q: "-(m_s*a/(2*L) + m_w)*9.81/wheel_rr.k_t"
 time: {end: 12.0, dt: 0.01}
 solver: {method: Radau, rtol: 1.0e-6, atol: 1.0e-8}
-record: [states, signals, powers, energies]
+record: [states, signals, inputs, powers, energies]

@@ -5,6 +5,26 @@
 # speed with the wheels rolling and the springs and tyres at their static deflections
 # (axle loads m_s g b/L, m_s g a/L plus the unsprung masses), so the straight run is
 # steady well before 12 s.
+#
+# Steady turn (means over 24-30 s; tests/validation/test_four_wheel_vehicle.py), beside the
+# chapter's figures (its vehicle data are lost, so only the kinematic identity is expected
+# to agree):
+#                                         this model         chapter §1.15.1
+#   steady speed                          13.880 m/s         13.67 m/s
+#   turn radius (|v|/r; circle fit 32.05)  32.10 m            42.9 m
+#   yaw rate r                            0.4325 rad/s       0.3187 rad/s (= 0.446/1.4)
+#   front wheel-centre speed difference   0.6049 m/s         0.446 m/s
+#     = 2 c r (0.6055 m/s) within 0.1 %   (chapter: 1.4 x 0.3187 = 0.446)
+#   lateral acceleration                  6.00 m/s^2
+#   road-wheel angles left/right/central  0.1021/0.0969/0.0994 rad (Ackermann; the driver's
+#                                         arm yields 0.6 % to the aligning moments)
+#   roll / pitch                          0.0555 rad (outwards) / 0.0002 rad
+# Understeer: r = 0.4325 rad/s is below the kinematic u δ/L = 0.524 rad/s and below the
+# linear bicycle model's 0.448 rad/s (K_us = 2.30e-3 rad/(m/s^2)): at 6 m/s^2 the load
+# transfer and the front tyres' saturation add understeer. The chapter's car understeers
+# more (R = 42.9 m, against L/δ = 26 m kinematically).
+# Plots: bgc plot OUT.h5 body.pos_y --x body.pos_x (trajectory); bgc plot OUT.h5 yaw_rate;
+# a_y; body.phi body.theta (roll, pitch); 'wheel_*.omega' (wheel speeds).
 bgc: 1
 scenario: four_wheel_vehicle_steer
 model: four_wheel_vehicle.yaml
@@ -31,4 +51,4 @@ initial:
   wheel_rr.tyre_k.q: "-(m_s*a/(2*L) + m_w)*9.81/wheel_rr.k_t"
 time: {end: 30.0, dt: 0.01}
 solver: {method: Radau, rtol: 1.0e-6, atol: 1.0e-8}
-record: [states, signals, powers, energies]
+record: [states, signals, inputs, powers, energies]

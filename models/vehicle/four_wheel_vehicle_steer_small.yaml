@@ -30,4 +30,4 @@ initial:
   wheel_rr.tyre_k.q: "-(m_s*a/(2*L) + m_w)*9.81/wheel_rr.k_t"
 time: {end: 8.0, dt: 0.01}
 solver: {method: Radau, rtol: 1.0e-6, atol: 1.0e-8}
-record: [states, signals, powers, energies]
+record: [states, signals, inputs, powers, energies]
