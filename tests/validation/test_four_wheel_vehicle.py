@@ -120,3 +120,36 @@ def test_scenario_b_slalom(run_scenario):
     gain = (u / L) / (1 + K_US * u**2 / L)
     assert np.abs(late).max() < 1.2 * gain * np.radians(100) / 25.0
     assert abs(r.energy_balance["relative_residual"]) < 1e-6
+
+
+def test_transient_yaw_rate_is_the_linear_bicycle(run_scenario):
+    """The whole yaw-rate response of the 0.01 rad run (step at 1 s) against the linear
+    2-DOF bicycle model integrated here: lateral velocity v and yaw rate r of the total
+    mass m at its centre of mass (a', b'), yaw inertia J = J_z + Σ m_w (x_i² + y_i²) − m x_g²
+    (wheel masses as points at the corners), axle cornering stiffnesses C_f, C_r as above,
+    driven by the measured mean road-wheel angle:
+
+        m (dv/dt + u r) = C_f α_f + C_r α_r,   J dr/dt = a' C_f α_f − b' C_r α_r,
+        α_f = δ − (v + a' r)/u,   α_r = −(v − b' r)/u.
+
+    Largest difference within 3 % of the steady yaw rate (measured 0.8 %, at the steering
+    step): what the planar model leaves out is the roll of the sprung mass (its CG at
+    height h moves sideways as it rolls), the heave and pitch, and the tyres' nonlinearity."""
+    from scipy.integrate import solve_ivp
+    r = run_scenario("vehicle/four_wheel_vehicle_steer_small.yaml")
+    m = M_S + 4 * M_W
+    xg = 2 * M_W * (A - B) / m
+    a, b = A - xg, B + xg
+    J = M_S * A * B + sum(M_W * (x * x + y * y) for x in (A, -B) for y in (C, -C)) - m * xg * xg
+    cf, cr = BCD_F * m * G * b / L, BCD_R * m * G * a / L
+    t, yaw = r.time, r.signal("yaw_rate").values
+    delta = 0.5 * (r.signal("steer.theta_l").values + r.signal("steer.theta_r").values)
+    u = r.signal("speed").values.mean()
+
+    def bicycle(tt, x):
+        v, w = x
+        af, ar = np.interp(tt, t, delta) - (v + a * w) / u, -(v - b * w) / u
+        return [(cf * af + cr * ar) / m - u * w, (a * cf * af - b * cr * ar) / J]
+
+    sol = solve_ivp(bicycle, (t[0], t[-1]), [0.0, 0.0], t_eval=t, rtol=1e-10, atol=1e-12, max_step=0.01)
+    assert np.abs(yaw - sol.y[1]).max() < 0.03 * abs(sol.y[1][-1])
