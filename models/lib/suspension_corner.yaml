@@ -27,6 +27,7 @@ description: "Suspension corner: real spring and damper in z, penalty spring and
 ports:
   body:  {to: vb, description: "body side (suspension reference point), 3-vector, body axes"}
   wheel: {to: vw, description: "wheel side (wheel centre), 3-vector, body axes"}
+  travel: {to: rel, description: "relative velocity body - wheel (3-vector; for an anti-roll bar on .z; may stay open)"}
 parameters:
   k_z:   {value: 30000.0, unit: N/m, description: "suspension stiffness (z)", latex: "k_{s}",
           source: "illustrative passenger-car corner (ride frequency about 1.3 Hz with 375 kg)"}

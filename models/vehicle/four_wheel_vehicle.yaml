@@ -9,6 +9,11 @@
 #   driver (MSe) -> steer.steering_wheel;  steer.left/right -> wheel_fl/fr.steer
 #   drive (MSe) -> diff.carrier;  diff.left/right -> wheel_rl/rr.axle
 #   front axles free (Se 0), rear steer held (Sf 0), no extra force at the CG or moment.
+#   Front anti-roll bar (§3.1, Fig. 6.53): a spring bar_f on the difference of the two front
+#   suspension travels, susp_fl.travel.z -> 0:arb_f -> susp_fr.travel.z, arb_f -> bar_f,
+#   so it pushes the two corners apart by ±k_arb_f (δ_l − δ_r); roll stiffness 4 c² k_arb_f
+#   = 30 kN m/rad, beside the springs' 2 c² k_f = 29.4 (front) and 2 c² k_r = 18.7 kN m/rad
+#   (rear). The corners' F_z signals are their spring and damper forces without the bar.
 # Each wheel reads the body's angular velocity (its unsprung mass is carried by the
 # rotating body) and its roll and pitch (the road is level: tyre loads along Z).
 #
@@ -61,6 +66,8 @@ parameters:
   d_r:    {value: 2000.0, unit: N*s/m, description: "rear damping", source: "damping ratio about 0.4"}
   B_f:    {value: 7.0, unit: "1", description: "front tyre magic-formula stiffness factor", source: "understeer set-up, see header"}
   B_r:    {value: 10.0, unit: "1", description: "rear tyre magic-formula stiffness factor", source: "MathWorks dry tarmac"}
+  k_arb_f: {value: 15306.122448979591, unit: N/m, description: "front anti-roll bar: force per difference of the two suspension travels",
+            source: "roll stiffness 4 c^2 k_arb_f = 30 kN m/rad, about the front springs' own (modelling choice)"}
   k_drv:  {value: 500.0, unit: N*m/rad, description: "driver's arm stiffness on the steering wheel", source: "modelling choice (stiff: the angle is prescribed)"}
   d_drv:  {value: 10.0, unit: N*m*s/rad, description: "driver's arm damping", source: "damping ratio 1 with J_st"}
   k_p:    {value: 1029.2, unit: N*m*s/m, description: "speed controller proportional gain", source: "2 m_t r_w (omega_n = 1 rad/s, zeta = 1)"}
@@ -94,6 +101,8 @@ elements:
   hold_rr:   {type: Sf, flow: 0}
   no_force:  {type: Se, dim: 3, effort: 0}
   no_moment: {type: Se, dim: 3, effort: 0}
+  arb_f:     {type: "0", description: "front anti-roll bar force (common to both sides)"}
+  bar_f:     {type: C, stiffness: k_arb_f, description: "front anti-roll bar (twist = difference of the suspension travels)"}
 signals:
   speed_ctrl: {type: pid, input: "v_set - body.P.x.f", kp: k_p, ki: k_i, kb: k_b, min: "-T_max", max: T_max,
                description: "PI speed controller: carrier torque holding the set speed"}
@@ -122,3 +131,6 @@ bonds:
   - free_fr -> wheel_fr.axle
   - no_force -> body.cg
   - no_moment -> body.omega
+  - susp_fl.travel.z -> arb_f
+  - arb_f -> susp_fr.travel.z
+  - arb_f -> bar_f

@@ -10,16 +10,16 @@
 # chapter's figures (its vehicle data are lost, so only the kinematic identity is expected
 # to agree):
 #                                         this model         chapter §1.15.1
-#   steady speed                          13.880 m/s         13.67 m/s
-#   turn radius (|v|/r; circle fit 32.05)  32.10 m            42.9 m
-#   yaw rate r                            0.4325 rad/s       0.3187 rad/s (= 0.446/1.4)
-#   front wheel-centre speed difference   0.6049 m/s         0.446 m/s
-#     = 2 c r (0.6055 m/s) within 0.1 %   (chapter: 1.4 x 0.3187 = 0.446)
-#   lateral acceleration                  6.00 m/s^2
+#   steady speed                          13.881 m/s         13.67 m/s
+#   turn radius (|v|/r; circle fit 32.13)  32.15 m            42.9 m
+#   yaw rate r                            0.4318 rad/s       0.3187 rad/s (= 0.446/1.4)
+#   front wheel-centre speed difference   0.6039 m/s         0.446 m/s
+#     = 2 c r (0.6045 m/s) within 0.1 %   (chapter: 1.4 x 0.3187 = 0.446)
+#   lateral acceleration                  5.99 m/s^2
 #   road-wheel angles left/right/central  0.1021/0.0969/0.0994 rad (Ackermann; the driver's
 #                                         arm yields 0.6 % to the aligning moments)
-#   roll / pitch                          0.0555 rad (outwards) / 0.0002 rad
-# Understeer: r = 0.4325 rad/s is below the kinematic u δ/L = 0.524 rad/s and below the
+#   roll / pitch                          0.0367 rad (outwards) / 0.0001 rad
+# Understeer: r = 0.4318 rad/s is below the kinematic u δ/L = 0.524 rad/s and below the
 # linear bicycle model's 0.448 rad/s (K_us = 2.30e-3 rad/(m/s^2)): at 6 m/s^2 the load
 # transfer and the front tyres' saturation add understeer. The chapter's car understeers
 # more (R = 42.9 m, against L/δ = 26 m kinematically).
