@@ -12,6 +12,13 @@
 #     m_w): its momentum. ring_x/y/z: the translational Euler ring of the wheel mass
 #     carried by the rotating body (MGY, moduli m_w*w_k with the body rates as inputs
 #     w_x, w_y, w_z), so dp/dt = F - w x p as for the body (power-conserving).
+#   vc (3-vector 0-junction): velocity of the contact point, r_c = (0, 0, -r_w) below the
+#     hub (body axes): v_c = v_hub + w x r_c, the second term through the 2x2 TF
+#     contact_arm from the body's roll and pitch rates (port omega):
+#     (v_c - v_hub)_x = -r_w w_y, (v_c - v_hub)_y = r_w w_x. Its transpose applies the
+#     moment r_c x F of the road forces to the body, so the tyre forces act at the ground
+#     (load transfer with the full CG height). The spin omega is relative to the wheel
+#     carrier, which turns with the body.
 #   level (3-vector MTF, body -> level frame), modulus Ry(theta) Rx(phi): velocities vl;
 #     its transpose brings the road forces back into body axes.
 #   weight (Se on vl.z): gravity on the unsprung mass, -m_w g along Z.
@@ -44,6 +51,10 @@
 #   hub   — 3-vector, body axes: the wheel centre (`susp_fl.wheel -> wheel_fl.hub`); power in.
 #   axle  — spin axis: drive/brake torques (`diff.left -> wheel_rl.axle`); power in.
 #   steer — steer axis about the kingpin (`steer.left -> wheel_fl.steer`); power in.
+#   omega — 2-vector (x, y): the body's roll and pitch rates (`body.omega.x -> wheel_fl.omega.x`,
+#           same for y; a wheel on a non-rotating carrier: `Sf: 0`); power in.
+# Left out: the gyroscopic moment of the spin on the body and the reaction of drive and
+# brake torques on the body (they act between the spin and ground here).
 # Inputs w_x, w_y, w_z: the body's angular velocity (`body.H.z.f`); phi, theta: its roll
 # and pitch (`body.phi`); all 0 by default (a wheel on a body that does not turn).
 # Signals: F_x, F_y (wheel frame, on the wheel), F_z, delta, omega, slip_x
@@ -58,6 +69,7 @@ ports:
   hub:   {to: vh, description: "wheel centre, 3-vector, body axes (power in)"}
   axle:  {to: j_w, description: "spin axis: drive and brake torques (power in)"}
   steer: {to: j_st, description: "steer axis about the kingpin: steer rate and torque (power in)"}
+  omega: {to: wb, description: "body roll and pitch rates (2-vector x, y): moments of the contact forces (power in)"}
 inputs:
   w_x: {unit: rad/s, default: 0.0, description: "roll rate of the body carrying the wheel"}
   w_y: {unit: rad/s, default: 0.0, description: "pitch rate of the body carrying the wheel"}
@@ -105,6 +117,10 @@ elements:
   ring_x: {type: MGY, modulus: "m_w*w_x", description: "wheel mass carried by the rotating body: couples vh.z and vh.y"}
   ring_y: {type: MGY, modulus: "m_w*w_y", description: "couples vh.x and vh.z"}
   ring_z: {type: MGY, modulus: "m_w*w_z", description: "couples vh.y and vh.x"}
+  wb:  {type: "1", dim: 2, description: "roll and pitch rates of the body carrying the wheel"}
+  contact_arm: {type: TF, dim: 2, ratio: [[0, "-r_w"], [r_w, 0]],
+                description: "contact point r_w below the hub: (w x r_c) in x, y from the body rates"}
+  vc:  {type: "0", dim: 3, description: "contact-point velocity (body axes)"}
   level: {type: MTF, dim: 3, description: "body -> level frame: Ry(theta) Rx(phi)",
           ratio: [["cos(theta)", "sin(theta)*sin(phi)", "sin(theta)*cos(phi)"],
                   [0, "cos(phi)", "-sin(phi)"],
@@ -134,7 +150,11 @@ bonds:
   - ring_y.out -> vh.z
   - vh.y -> ring_z.in
   - ring_z.out -> vh.x
-  - vh -> level.in
+  - vh -> vc
+  - wb -> contact_arm.in
+  - contact_arm.out.x -> vc.x
+  - contact_arm.out.y -> vc.y
+  - vc -> level.in
   - level.out -> vl
   - weight -> vl.z
   - vl.z -> tyre_k

@@ -8,6 +8,8 @@
 #   body.corner_ij -> susp_ij.body;  susp_ij.wheel -> wheel_ij.hub   (3-vectors, body axes)
 #   driver (MSe) -> steer.steering_wheel;  steer.left/right -> wheel_fl/fr.steer
 #   drive (MSe) -> diff.carrier;  diff.left/right -> wheel_rl/rr.axle
+#   body.omega.x/.y -> wheel_ij.omega.x/.y  (the road forces act at the contact points:
+#   the roll centre is on the ground, the whole CG height h + r_w rolls the body)
 #   front axles free (Se 0), rear steer held (Sf 0), no extra force at the CG or moment.
 #   Front anti-roll bar (§3.1, Fig. 6.53): a spring bar_f on the difference of the two front
 #   suspension travels, susp_fl.travel.z -> 0:arb_f -> susp_fr.travel.z, arb_f -> bar_f,
@@ -131,6 +133,14 @@ bonds:
   - free_fr -> wheel_fr.axle
   - no_force -> body.cg
   - no_moment -> body.omega
+  - body.omega.x -> wheel_fl.omega.x
+  - body.omega.y -> wheel_fl.omega.y
+  - body.omega.x -> wheel_fr.omega.x
+  - body.omega.y -> wheel_fr.omega.y
+  - body.omega.x -> wheel_rl.omega.x
+  - body.omega.y -> wheel_rl.omega.y
+  - body.omega.x -> wheel_rr.omega.x
+  - body.omega.y -> wheel_rr.omega.y
   - susp_fl.travel.z -> arb_f
   - arb_f -> susp_fr.travel.z
   - arb_f -> bar_f

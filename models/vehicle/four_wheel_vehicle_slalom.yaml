@@ -4,8 +4,8 @@
 # (Road vehicles - Lateral transient response test methods), steering-wheel amplitude
 # 100 degrees (1.7453 rad; 0.0698 rad at the road wheels with the 25:1 ratio), 0.5 Hz,
 # from t = 2 s on, the speed controller holding 13.88 m/s. Starts as scenario A.
-# Response: yaw rate ±0.298 rad/s, lateral acceleration up to 3.97 m/s^2, steering-wheel
-# angle within ±99.3° (the driver's arm), speed above 13.839 m/s.
+# Response: yaw rate ±0.292 rad/s, lateral acceleration up to 4.18 m/s^2, steering-wheel
+# angle within ±99.3° (the driver's arm), speed above 13.834 m/s.
 # Yaw-rate plot: bgc plot OUT.h5 yaw_rate delta_sw.
 bgc: 1
 scenario: four_wheel_vehicle_slalom

@@ -11,15 +11,16 @@
 # to agree):
 #                                         this model         chapter §1.15.1
 #   steady speed                          13.881 m/s         13.67 m/s
-#   turn radius (|v|/r; circle fit 32.13)  32.15 m            42.9 m
-#   yaw rate r                            0.4318 rad/s       0.3187 rad/s (= 0.446/1.4)
-#   front wheel-centre speed difference   0.6039 m/s         0.446 m/s
-#     = 2 c r (0.6045 m/s) within 0.1 %   (chapter: 1.4 x 0.3187 = 0.446)
-#   lateral acceleration                  5.99 m/s^2
-#   road-wheel angles left/right/central  0.1021/0.0969/0.0994 rad (Ackermann; the driver's
+#   turn radius (|v|/r; circle fit 32.76)  32.90 m            42.9 m
+#   yaw rate r                            0.4219 rad/s       0.3187 rad/s (= 0.446/1.4)
+#   front wheel-centre speed difference   0.5900 m/s         0.446 m/s
+#     = 2 c r (0.5906 m/s) within 0.1 %   (chapter: 1.4 x 0.3187 = 0.446)
+#   lateral acceleration                  5.86 m/s^2
+#   road-wheel angles left/right/central  0.1021/0.0969/0.0995 rad (Ackermann; the driver's
 #                                         arm yields 0.6 % to the aligning moments)
-#   roll / pitch                          0.0367 rad (outwards) / 0.0001 rad
-# Understeer: r = 0.4318 rad/s is below the kinematic u δ/L = 0.524 rad/s and below the
+#   roll / pitch                          0.0953 rad (outwards) / 0.0004 rad
+#   tyre loads fl/fr/rl/rr                1567/8068/2100/4550 N (static 4807/3335)
+# Understeer: r = 0.4219 rad/s is below the kinematic u δ/L = 0.524 rad/s and below the
 # linear bicycle model's 0.448 rad/s (K_us = 2.30e-3 rad/(m/s^2)): at 6 m/s^2 the load
 # transfer and the front tyres' saturation add understeer. The chapter's car understeers
 # more (R = 42.9 m, against L/δ = 26 m kinematically).

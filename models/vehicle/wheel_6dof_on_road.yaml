@@ -18,7 +18,9 @@ elements:
   load:  {type: Se, dim: 3, effort: [0, 0, "-F_load"], description: "hub load (body axes)"}
   drive: {type: MSe, effort: T_drive, description: "drive torque"}
   hold:  {type: Sf, flow: 0, description: "steer angle held"}
+  carrier: {type: Sf, dim: 2, flow: 0, description: "the wheel carrier does not roll or pitch"}
 bonds:
   - load -> wheel.hub
   - drive -> wheel.axle
   - hold -> wheel.steer
+  - carrier -> wheel.omega

@@ -132,9 +132,10 @@ def test_transient_yaw_rate_is_the_linear_bicycle(run_scenario):
         m (dv/dt + u r) = C_f α_f + C_r α_r,   J dr/dt = a' C_f α_f − b' C_r α_r,
         α_f = δ − (v + a' r)/u,   α_r = −(v − b' r)/u.
 
-    Largest difference within 3 % of the steady yaw rate (measured 0.8 %, at the steering
-    step): what the planar model leaves out is the roll of the sprung mass (its CG at
-    height h moves sideways as it rolls), the heave and pitch, and the tyres' nonlinearity."""
+    Largest difference within 3 % of the steady yaw rate (measured 1.8 %, 0.6 s after the
+    steering step): what the planar model leaves out is the roll of the sprung mass (its
+    CG moves sideways as it rolls, and the roll mode shifts the load), the heave and pitch,
+    and the tyres' nonlinearity."""
     from scipy.integrate import solve_ivp
     r = run_scenario("vehicle/four_wheel_vehicle_steer_small.yaml")
     m = M_S + 4 * M_W

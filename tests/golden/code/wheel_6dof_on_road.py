@@ -49,7 +49,7 @@ import math
 import numpy
 
 MODEL = 'wheel_6dof_on_road'
-MODEL_SHA256 = 'ecef694d994cec4e551684daadd2ddf454fd7b2801d35b8ab138fe9caffa7c44'
+MODEL_SHA256 = '69ff35f3133e3160fde4c7a1da20de5b2af300c097ba6d26592064e48a534dbe'
 BGC_VERSION = '0.1.0'
 CODEGEN_VERSION = 2
 STATES = ('wheel.M.x.p', 'wheel.M.y.p', 'wheel.M.z.p', 'wheel.tyre_k.q', 'wheel.spin.p', 'wheel.delta.x')
@@ -64,9 +64,9 @@ PARAMETER_UNITS = ('N', 'kg', 'kg*m^2', 'm', 'N/m', 'N*s/m', '1', '1', '1', '1',
 INPUT_DEFAULTS = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
 DISCRETE_UNITS = ()
 INPUT_UNITS = ('N*m', 'rad/s', 'rad/s', 'rad/s', 'rad', 'rad')
-ELEMENT_KINDS = {'load.x': 'Se', 'load.y': 'Se', 'load.z': 'Se', 'drive': 'MSe', 'hold': 'Sf', 'wheel.vh.x': '1', 'wheel.vh.y': '1', 'wheel.vh.z': '1', 'wheel.M.x': 'I', 'wheel.M.y': 'I', 'wheel.M.z': 'I', 'wheel.ring_x': 'MGY', 'wheel.ring_y': 'MGY', 'wheel.ring_z': 'MGY', 'wheel.level.in.x': '1', 'wheel.level.out.x': '0', 'wheel.level.in.y': '1', 'wheel.level.out.y': '0', 'wheel.level.in.z': '1', 'wheel.level.out.z': '0', 'wheel.level.x_x': 'MTF', 'wheel.level.x_y': 'MTF', 'wheel.level.x_z': 'MTF', 'wheel.level.y_y': 'MTF', 'wheel.level.y_z': 'MTF', 'wheel.level.z_x': 'MTF', 'wheel.level.z_y': 'MTF', 'wheel.level.z_z': 'MTF', 'wheel.vl.x': '1', 'wheel.vl.y': '1', 'wheel.vl.z': '1', 'wheel.weight': 'Se', 'wheel.tyre_k': 'C', 'wheel.tyre_d': 'R', 'wheel.steer_rot.in.x': '1', 'wheel.steer_rot.out.x': '0', 'wheel.steer_rot.in.y': '1', 'wheel.steer_rot.out.y': '0', 'wheel.steer_rot.x_x': 'MTF', 'wheel.steer_rot.x_y': 'MTF', 'wheel.steer_rot.y_x': 'MTF', 'wheel.steer_rot.y_y': 'MTF', 'wheel.vt.x': '1', 'wheel.vt.y': '1', 'wheel.j_w': '1', 'wheel.spin': 'I', 'wheel.tyre': 'RF', 'wheel.j_st': '1', 'wheel.king': 'R', 'wheel.align': 'MSe'}
-BOND_NAMES = ('b1.x', 'b2', 'b3', 'wheel.b1.x', 'wheel.b2', 'wheel.b3', 'wheel.b4', 'wheel.b5', 'wheel.b6', 'wheel.b7', 'wheel.b8.x', 'wheel.b9.x', 'wheel.b10', 'wheel.b11', 'wheel.b12', 'wheel.b13', 'wheel.b14', 'wheel.b15.x', 'wheel.b16', 'wheel.b17', 'wheel.b18', 'wheel.b19', 'wheel.b20', 'wheel.b21', 'wheel.level.x_x.b_in', 'wheel.level.x_x.b_out', 'wheel.level.x_y.b_in', 'wheel.level.x_y.b_out', 'wheel.level.x_z.b_in', 'wheel.level.x_z.b_out', 'wheel.level.y_y.b_in', 'wheel.level.y_y.b_out', 'wheel.level.y_z.b_in', 'wheel.level.y_z.b_out', 'wheel.level.z_x.b_in', 'wheel.level.z_x.b_out', 'wheel.level.z_y.b_in', 'wheel.level.z_y.b_out', 'wheel.level.z_z.b_in', 'wheel.level.z_z.b_out', 'wheel.steer_rot.x_x.b_in', 'wheel.steer_rot.x_x.b_out', 'wheel.steer_rot.x_y.b_in', 'wheel.steer_rot.x_y.b_out', 'wheel.steer_rot.y_x.b_in', 'wheel.steer_rot.y_x.b_out', 'wheel.steer_rot.y_y.b_in', 'wheel.steer_rot.y_y.b_out', 'b1.y', 'b1.z', 'wheel.b1.y', 'wheel.b1.z', 'wheel.b8.y', 'wheel.b8.z', 'wheel.b9.y', 'wheel.b9.z', 'wheel.b15.y')
-UNITS = {'b1.x.e': 'N', 'b1.x.f': 'm/s', 'b1.y.e': 'N', 'b1.y.f': 'm/s', 'b1.z.e': 'N', 'b1.z.f': 'm/s', 'b2.e': 'N*m', 'b2.f': 'rad/s', 'b3.e': 'N*m', 'b3.f': 'rad/s', 'drive.e': 'N*m', 'drive.f': 'rad/s', 'drive.p': 'N*m*s', 'drive.q': 'rad', 'hold.e': 'N*m', 'hold.f': 'rad/s', 'hold.p': 'N*m*s', 'hold.q': 'rad', 'load.x.e': 'N', 'load.x.f': 'm/s', 'load.x.p': 'N*s', 'load.x.q': 'm', 'load.y.e': 'N', 'load.y.f': 'm/s', 'load.y.p': 'N*s', 'load.y.q': 'm', 'load.z.e': 'N', 'load.z.f': 'm/s', 'load.z.p': 'N*s', 'load.z.q': 'm', 'wheel.M.x.e': 'N', 'wheel.M.x.f': 'm/s', 'wheel.M.x.p': 'N*s', 'wheel.M.x.q': 'm', 'wheel.M.y.e': 'N', 'wheel.M.y.f': 'm/s', 'wheel.M.y.p': 'N*s', 'wheel.M.y.q': 'm', 'wheel.M.z.e': 'N', 'wheel.M.z.f': 'm/s', 'wheel.M.z.p': 'N*s', 'wheel.M.z.q': 'm', 'wheel.align.e': 'N*m', 'wheel.align.f': 'rad/s', 'wheel.align.p': 'N*m*s', 'wheel.align.q': 'rad', 'wheel.b1.x.e': 'N', 'wheel.b1.x.f': 'm/s', 'wheel.b1.y.e': 'N', 'wheel.b1.y.f': 'm/s', 'wheel.b1.z.e': 'N', 'wheel.b1.z.f': 'm/s', 'wheel.b10.e': 'N', 'wheel.b10.f': 'm/s', 'wheel.b11.e': 'N', 'wheel.b11.f': 'm/s', 'wheel.b12.e': 'N', 'wheel.b12.f': 'm/s', 'wheel.b13.e': '', 'wheel.b13.f': '', 'wheel.b14.e': '', 'wheel.b14.f': '', 'wheel.b15.x.e': '', 'wheel.b15.x.f': '', 'wheel.b15.y.e': '', 'wheel.b15.y.f': '', 'wheel.b16.e': '', 'wheel.b16.f': '', 'wheel.b17.e': '', 'wheel.b17.f': '', 'wheel.b18.e': 'N*m', 'wheel.b18.f': 'rad/s', 'wheel.b19.e': 'N*m', 'wheel.b19.f': 'rad/s', 'wheel.b2.e': 'N', 'wheel.b2.f': 'm/s', 'wheel.b20.e': 'N*m', 'wheel.b20.f': 'rad/s', 'wheel.b21.e': 'N*m', 'wheel.b21.f': 'rad/s', 'wheel.b3.e': 'N', 'wheel.b3.f': 'm/s', 'wheel.b4.e': 'N', 'wheel.b4.f': 'm/s', 'wheel.b5.e': 'N', 'wheel.b5.f': 'm/s', 'wheel.b6.e': 'N', 'wheel.b6.f': 'm/s', 'wheel.b7.e': 'N', 'wheel.b7.f': 'm/s', 'wheel.b8.x.e': 'N', 'wheel.b8.x.f': 'm/s', 'wheel.b8.y.e': 'N', 'wheel.b8.y.f': 'm/s', 'wheel.b8.z.e': 'N', 'wheel.b8.z.f': 'm/s', 'wheel.b9.x.e': '', 'wheel.b9.x.f': '', 'wheel.b9.y.e': '', 'wheel.b9.y.f': '', 'wheel.b9.z.e': 'N', 'wheel.b9.z.f': 'm/s', 'wheel.king.e': 'N*m', 'wheel.king.f': 'rad/s', 'wheel.king.p': 'N*m*s', 'wheel.king.q': 'rad', 'wheel.level.x_x.b_in.e': 'N', 'wheel.level.x_x.b_in.f': 'm/s', 'wheel.level.x_x.b_out.e': '', 'wheel.level.x_x.b_out.f': '', 'wheel.level.x_x.in.e': 'N', 'wheel.level.x_x.in.f': 'm/s', 'wheel.level.x_x.out.e': '', 'wheel.level.x_x.out.f': '', 'wheel.level.x_y.b_in.e': 'N', 'wheel.level.x_y.b_in.f': 'm/s', 'wheel.level.x_y.b_out.e': '', 'wheel.level.x_y.b_out.f': '', 'wheel.level.x_y.in.e': 'N', 'wheel.level.x_y.in.f': 'm/s', 'wheel.level.x_y.out.e': '', 'wheel.level.x_y.out.f': '', 'wheel.level.x_z.b_in.e': 'N', 'wheel.level.x_z.b_in.f': 'm/s', 'wheel.level.x_z.b_out.e': '', 'wheel.level.x_z.b_out.f': '', 'wheel.level.x_z.in.e': 'N', 'wheel.level.x_z.in.f': 'm/s', 'wheel.level.x_z.out.e': '', 'wheel.level.x_z.out.f': '', 'wheel.level.y_y.b_in.e': 'N', 'wheel.level.y_y.b_in.f': 'm/s', 'wheel.level.y_y.b_out.e': '', 'wheel.level.y_y.b_out.f': '', 'wheel.level.y_y.in.e': 'N', 'wheel.level.y_y.in.f': 'm/s', 'wheel.level.y_y.out.e': '', 'wheel.level.y_y.out.f': '', 'wheel.level.y_z.b_in.e': 'N', 'wheel.level.y_z.b_in.f': 'm/s', 'wheel.level.y_z.b_out.e': '', 'wheel.level.y_z.b_out.f': '', 'wheel.level.y_z.in.e': 'N', 'wheel.level.y_z.in.f': 'm/s', 'wheel.level.y_z.out.e': '', 'wheel.level.y_z.out.f': '', 'wheel.level.z_x.b_in.e': 'N', 'wheel.level.z_x.b_in.f': 'm/s', 'wheel.level.z_x.b_out.e': 'N', 'wheel.level.z_x.b_out.f': 'm/s', 'wheel.level.z_x.in.e': 'N', 'wheel.level.z_x.in.f': 'm/s', 'wheel.level.z_x.out.e': 'N', 'wheel.level.z_x.out.f': 'm/s', 'wheel.level.z_y.b_in.e': 'N', 'wheel.level.z_y.b_in.f': 'm/s', 'wheel.level.z_y.b_out.e': 'N', 'wheel.level.z_y.b_out.f': 'm/s', 'wheel.level.z_y.in.e': 'N', 'wheel.level.z_y.in.f': 'm/s', 'wheel.level.z_y.out.e': 'N', 'wheel.level.z_y.out.f': 'm/s', 'wheel.level.z_z.b_in.e': 'N', 'wheel.level.z_z.b_in.f': 'm/s', 'wheel.level.z_z.b_out.e': 'N', 'wheel.level.z_z.b_out.f': 'm/s', 'wheel.level.z_z.in.e': 'N', 'wheel.level.z_z.in.f': 'm/s', 'wheel.level.z_z.out.e': 'N', 'wheel.level.z_z.out.f': 'm/s', 'wheel.ring_x.in.e': 'N', 'wheel.ring_x.in.f': 'm/s', 'wheel.ring_x.out.e': 'N', 'wheel.ring_x.out.f': 'm/s', 'wheel.ring_y.in.e': 'N', 'wheel.ring_y.in.f': 'm/s', 'wheel.ring_y.out.e': 'N', 'wheel.ring_y.out.f': 'm/s', 'wheel.ring_z.in.e': 'N', 'wheel.ring_z.in.f': 'm/s', 'wheel.ring_z.out.e': 'N', 'wheel.ring_z.out.f': 'm/s', 'wheel.spin.e': 'N*m', 'wheel.spin.f': 'rad/s', 'wheel.spin.p': 'N*m*s', 'wheel.spin.q': 'rad', 'wheel.steer_rot.x_x.b_in.e': '', 'wheel.steer_rot.x_x.b_in.f': '', 'wheel.steer_rot.x_x.b_out.e': '', 'wheel.steer_rot.x_x.b_out.f': '', 'wheel.steer_rot.x_x.in.e': '', 'wheel.steer_rot.x_x.in.f': '', 'wheel.steer_rot.x_x.out.e': '', 'wheel.steer_rot.x_x.out.f': '', 'wheel.steer_rot.x_y.b_in.e': '', 'wheel.steer_rot.x_y.b_in.f': '', 'wheel.steer_rot.x_y.b_out.e': '', 'wheel.steer_rot.x_y.b_out.f': '', 'wheel.steer_rot.x_y.in.e': '', 'wheel.steer_rot.x_y.in.f': '', 'wheel.steer_rot.x_y.out.e': '', 'wheel.steer_rot.x_y.out.f': '', 'wheel.steer_rot.y_x.b_in.e': '', 'wheel.steer_rot.y_x.b_in.f': '', 'wheel.steer_rot.y_x.b_out.e': '', 'wheel.steer_rot.y_x.b_out.f': '', 'wheel.steer_rot.y_x.in.e': '', 'wheel.steer_rot.y_x.in.f': '', 'wheel.steer_rot.y_x.out.e': '', 'wheel.steer_rot.y_x.out.f': '', 'wheel.steer_rot.y_y.b_in.e': '', 'wheel.steer_rot.y_y.b_in.f': '', 'wheel.steer_rot.y_y.b_out.e': '', 'wheel.steer_rot.y_y.b_out.f': '', 'wheel.steer_rot.y_y.in.e': '', 'wheel.steer_rot.y_y.in.f': '', 'wheel.steer_rot.y_y.out.e': '', 'wheel.steer_rot.y_y.out.f': '', 'wheel.tyre.n.e': '', 'wheel.tyre.n.f': '', 'wheel.tyre.t.e': '', 'wheel.tyre.t.f': '', 'wheel.tyre.w.e': 'N*m', 'wheel.tyre.w.f': 'rad/s', 'wheel.tyre_d.e': 'N', 'wheel.tyre_d.f': 'm/s', 'wheel.tyre_d.p': 'N*s', 'wheel.tyre_d.q': 'm', 'wheel.tyre_k.e': 'N', 'wheel.tyre_k.f': 'm/s', 'wheel.tyre_k.p': 'N*s', 'wheel.tyre_k.q': 'm', 'wheel.weight.e': 'N', 'wheel.weight.f': 'm/s', 'wheel.weight.p': 'N*s', 'wheel.weight.q': 'm'}
+ELEMENT_KINDS = {'load.x': 'Se', 'load.y': 'Se', 'load.z': 'Se', 'drive': 'MSe', 'hold': 'Sf', 'carrier.x': 'Sf', 'carrier.y': 'Sf', 'wheel.vh.x': '1', 'wheel.vh.y': '1', 'wheel.vh.z': '1', 'wheel.M.x': 'I', 'wheel.M.y': 'I', 'wheel.M.z': 'I', 'wheel.ring_x': 'MGY', 'wheel.ring_y': 'MGY', 'wheel.ring_z': 'MGY', 'wheel.wb.x': '1', 'wheel.wb.y': '1', 'wheel.contact_arm.in.x': '1', 'wheel.contact_arm.out.x': '0', 'wheel.contact_arm.in.y': '1', 'wheel.contact_arm.out.y': '0', 'wheel.contact_arm.x_y': 'TF', 'wheel.contact_arm.y_x': 'TF', 'wheel.vc.x': '0', 'wheel.vc.y': '0', 'wheel.vc.z': '0', 'wheel.level.in.x': '1', 'wheel.level.out.x': '0', 'wheel.level.in.y': '1', 'wheel.level.out.y': '0', 'wheel.level.in.z': '1', 'wheel.level.out.z': '0', 'wheel.level.x_x': 'MTF', 'wheel.level.x_y': 'MTF', 'wheel.level.x_z': 'MTF', 'wheel.level.y_y': 'MTF', 'wheel.level.y_z': 'MTF', 'wheel.level.z_x': 'MTF', 'wheel.level.z_y': 'MTF', 'wheel.level.z_z': 'MTF', 'wheel.vl.x': '1', 'wheel.vl.y': '1', 'wheel.vl.z': '1', 'wheel.weight': 'Se', 'wheel.tyre_k': 'C', 'wheel.tyre_d': 'R', 'wheel.steer_rot.in.x': '1', 'wheel.steer_rot.out.x': '0', 'wheel.steer_rot.in.y': '1', 'wheel.steer_rot.out.y': '0', 'wheel.steer_rot.x_x': 'MTF', 'wheel.steer_rot.x_y': 'MTF', 'wheel.steer_rot.y_x': 'MTF', 'wheel.steer_rot.y_y': 'MTF', 'wheel.vt.x': '1', 'wheel.vt.y': '1', 'wheel.j_w': '1', 'wheel.spin': 'I', 'wheel.tyre': 'RF', 'wheel.j_st': '1', 'wheel.king': 'R', 'wheel.align': 'MSe'}
+BOND_NAMES = ('b1.x', 'b2', 'b3', 'b4.x', 'wheel.b1.x', 'wheel.b2', 'wheel.b3', 'wheel.b4', 'wheel.b5', 'wheel.b6', 'wheel.b7', 'wheel.b8.x', 'wheel.b9.x', 'wheel.b10', 'wheel.b11', 'wheel.b12.x', 'wheel.b13.x', 'wheel.b14', 'wheel.b15', 'wheel.b16', 'wheel.b17', 'wheel.b18', 'wheel.b19.x', 'wheel.b20', 'wheel.b21', 'wheel.b22', 'wheel.b23', 'wheel.b24', 'wheel.b25', 'wheel.contact_arm.x_y.b_in', 'wheel.contact_arm.x_y.b_out', 'wheel.contact_arm.y_x.b_in', 'wheel.contact_arm.y_x.b_out', 'wheel.level.x_x.b_in', 'wheel.level.x_x.b_out', 'wheel.level.x_y.b_in', 'wheel.level.x_y.b_out', 'wheel.level.x_z.b_in', 'wheel.level.x_z.b_out', 'wheel.level.y_y.b_in', 'wheel.level.y_y.b_out', 'wheel.level.y_z.b_in', 'wheel.level.y_z.b_out', 'wheel.level.z_x.b_in', 'wheel.level.z_x.b_out', 'wheel.level.z_y.b_in', 'wheel.level.z_y.b_out', 'wheel.level.z_z.b_in', 'wheel.level.z_z.b_out', 'wheel.steer_rot.x_x.b_in', 'wheel.steer_rot.x_x.b_out', 'wheel.steer_rot.x_y.b_in', 'wheel.steer_rot.x_y.b_out', 'wheel.steer_rot.y_x.b_in', 'wheel.steer_rot.y_x.b_out', 'wheel.steer_rot.y_y.b_in', 'wheel.steer_rot.y_y.b_out', 'b1.y', 'b1.z', 'b4.y', 'wheel.b1.y', 'wheel.b1.z', 'wheel.b8.y', 'wheel.b8.z', 'wheel.b9.y', 'wheel.b12.y', 'wheel.b12.z', 'wheel.b13.y', 'wheel.b13.z', 'wheel.b19.y')
+UNITS = json.loads('{"b1.x.e": "N", "b1.x.f": "m/s", "b1.y.e": "N", "b1.y.f": "m/s", "b1.z.e": "N", "b1.z.f": "m/s", "b2.e": "N*m", "b2.f": "rad/s", "b3.e": "N*m", "b3.f": "rad/s", "b4.x.e": "", "b4.x.f": "", "b4.y.e": "", "b4.y.f": "", "carrier.x.e": "", "carrier.x.f": "", "carrier.x.p": "", "carrier.x.q": "", "carrier.y.e": "", "carrier.y.f": "", "carrier.y.p": "", "carrier.y.q": "", "drive.e": "N*m", "drive.f": "rad/s", "drive.p": "N*m*s", "drive.q": "rad", "hold.e": "N*m", "hold.f": "rad/s", "hold.p": "N*m*s", "hold.q": "rad", "load.x.e": "N", "load.x.f": "m/s", "load.x.p": "N*s", "load.x.q": "m", "load.y.e": "N", "load.y.f": "m/s", "load.y.p": "N*s", "load.y.q": "m", "load.z.e": "N", "load.z.f": "m/s", "load.z.p": "N*s", "load.z.q": "m", "wheel.M.x.e": "N", "wheel.M.x.f": "m/s", "wheel.M.x.p": "N*s", "wheel.M.x.q": "m", "wheel.M.y.e": "N", "wheel.M.y.f": "m/s", "wheel.M.y.p": "N*s", "wheel.M.y.q": "m", "wheel.M.z.e": "N", "wheel.M.z.f": "m/s", "wheel.M.z.p": "N*s", "wheel.M.z.q": "m", "wheel.align.e": "N*m", "wheel.align.f": "rad/s", "wheel.align.p": "N*m*s", "wheel.align.q": "rad", "wheel.b1.x.e": "N", "wheel.b1.x.f": "m/s", "wheel.b1.y.e": "N", "wheel.b1.y.f": "m/s", "wheel.b1.z.e": "N", "wheel.b1.z.f": "m/s", "wheel.b10.e": "N", "wheel.b10.f": "m/s", "wheel.b11.e": "N", "wheel.b11.f": "m/s", "wheel.b12.x.e": "N", "wheel.b12.x.f": "m/s", "wheel.b12.y.e": "N", "wheel.b12.y.f": "m/s", "wheel.b12.z.e": "N", "wheel.b12.z.f": "m/s", "wheel.b13.x.e": "", "wheel.b13.x.f": "", "wheel.b13.y.e": "", "wheel.b13.y.f": "", "wheel.b13.z.e": "N", "wheel.b13.z.f": "m/s", "wheel.b14.e": "N", "wheel.b14.f": "m/s", "wheel.b15.e": "N", "wheel.b15.f": "m/s", "wheel.b16.e": "N", "wheel.b16.f": "m/s", "wheel.b17.e": "", "wheel.b17.f": "", "wheel.b18.e": "", "wheel.b18.f": "", "wheel.b19.x.e": "", "wheel.b19.x.f": "", "wheel.b19.y.e": "", "wheel.b19.y.f": "", "wheel.b2.e": "N", "wheel.b2.f": "m/s", "wheel.b20.e": "", "wheel.b20.f": "", "wheel.b21.e": "", "wheel.b21.f": "", "wheel.b22.e": "N*m", "wheel.b22.f": "rad/s", "wheel.b23.e": "N*m", "wheel.b23.f": "rad/s", "wheel.b24.e": "N*m", "wheel.b24.f": "rad/s", "wheel.b25.e": "N*m", "wheel.b25.f": "rad/s", "wheel.b3.e": "N", "wheel.b3.f": "m/s", "wheel.b4.e": "N", "wheel.b4.f": "m/s", "wheel.b5.e": "N", "wheel.b5.f": "m/s", "wheel.b6.e": "N", "wheel.b6.f": "m/s", "wheel.b7.e": "N", "wheel.b7.f": "m/s", "wheel.b8.x.e": "N", "wheel.b8.x.f": "m/s", "wheel.b8.y.e": "N", "wheel.b8.y.f": "m/s", "wheel.b8.z.e": "N", "wheel.b8.z.f": "m/s", "wheel.b9.x.e": "", "wheel.b9.x.f": "", "wheel.b9.y.e": "", "wheel.b9.y.f": "", "wheel.contact_arm.x_y.b_in.e": "", "wheel.contact_arm.x_y.b_in.f": "", "wheel.contact_arm.x_y.b_out.e": "N", "wheel.contact_arm.x_y.b_out.f": "m/s", "wheel.contact_arm.x_y.in.e": "", "wheel.contact_arm.x_y.in.f": "", "wheel.contact_arm.x_y.out.e": "N", "wheel.contact_arm.x_y.out.f": "m/s", "wheel.contact_arm.y_x.b_in.e": "", "wheel.contact_arm.y_x.b_in.f": "", "wheel.contact_arm.y_x.b_out.e": "N", "wheel.contact_arm.y_x.b_out.f": "m/s", "wheel.contact_arm.y_x.in.e": "", "wheel.contact_arm.y_x.in.f": "", "wheel.contact_arm.y_x.out.e": "N", "wheel.contact_arm.y_x.out.f": "m/s", "wheel.king.e": "N*m", "wheel.king.f": "rad/s", "wheel.king.p": "N*m*s", "wheel.king.q": "rad", "wheel.level.x_x.b_in.e": "N", "wheel.level.x_x.b_in.f": "m/s", "wheel.level.x_x.b_out.e": "", "wheel.level.x_x.b_out.f": "", "wheel.level.x_x.in.e": "N", "wheel.level.x_x.in.f": "m/s", "wheel.level.x_x.out.e": "", "wheel.level.x_x.out.f": "", "wheel.level.x_y.b_in.e": "N", "wheel.level.x_y.b_in.f": "m/s", "wheel.level.x_y.b_out.e": "", "wheel.level.x_y.b_out.f": "", "wheel.level.x_y.in.e": "N", "wheel.level.x_y.in.f": "m/s", "wheel.level.x_y.out.e": "", "wheel.level.x_y.out.f": "", "wheel.level.x_z.b_in.e": "N", "wheel.level.x_z.b_in.f": "m/s", "wheel.level.x_z.b_out.e": "", "wheel.level.x_z.b_out.f": "", "wheel.level.x_z.in.e": "N", "wheel.level.x_z.in.f": "m/s", "wheel.level.x_z.out.e": "", "wheel.level.x_z.out.f": "", "wheel.level.y_y.b_in.e": "N", "wheel.level.y_y.b_in.f": "m/s", "wheel.level.y_y.b_out.e": "", "wheel.level.y_y.b_out.f": "", "wheel.level.y_y.in.e": "N", "wheel.level.y_y.in.f": "m/s", "wheel.level.y_y.out.e": "", "wheel.level.y_y.out.f": "", "wheel.level.y_z.b_in.e": "N", "wheel.level.y_z.b_in.f": "m/s", "wheel.level.y_z.b_out.e": "", "wheel.level.y_z.b_out.f": "", "wheel.level.y_z.in.e": "N", "wheel.level.y_z.in.f": "m/s", "wheel.level.y_z.out.e": "", "wheel.level.y_z.out.f": "", "wheel.level.z_x.b_in.e": "N", "wheel.level.z_x.b_in.f": "m/s", "wheel.level.z_x.b_out.e": "N", "wheel.level.z_x.b_out.f": "m/s", "wheel.level.z_x.in.e": "N", "wheel.level.z_x.in.f": "m/s", "wheel.level.z_x.out.e": "N", "wheel.level.z_x.out.f": "m/s", "wheel.level.z_y.b_in.e": "N", "wheel.level.z_y.b_in.f": "m/s", "wheel.level.z_y.b_out.e": "N", "wheel.level.z_y.b_out.f": "m/s", "wheel.level.z_y.in.e": "N", "wheel.level.z_y.in.f": "m/s", "wheel.level.z_y.out.e": "N", "wheel.level.z_y.out.f": "m/s", "wheel.level.z_z.b_in.e": "N", "wheel.level.z_z.b_in.f": "m/s", "wheel.level.z_z.b_out.e": "N", "wheel.level.z_z.b_out.f": "m/s", "wheel.level.z_z.in.e": "N", "wheel.level.z_z.in.f": "m/s", "wheel.level.z_z.out.e": "N", "wheel.level.z_z.out.f": "m/s", "wheel.ring_x.in.e": "N", "wheel.ring_x.in.f": "m/s", "wheel.ring_x.out.e": "N", "wheel.ring_x.out.f": "m/s", "wheel.ring_y.in.e": "N", "wheel.ring_y.in.f": "m/s", "wheel.ring_y.out.e": "N", "wheel.ring_y.out.f": "m/s", "wheel.ring_z.in.e": "N", "wheel.ring_z.in.f": "m/s", "wheel.ring_z.out.e": "N", "wheel.ring_z.out.f": "m/s", "wheel.spin.e": "N*m", "wheel.spin.f": "rad/s", "wheel.spin.p": "N*m*s", "wheel.spin.q": "rad", "wheel.steer_rot.x_x.b_in.e": "", "wheel.steer_rot.x_x.b_in.f": "", "wheel.steer_rot.x_x.b_out.e": "", "wheel.steer_rot.x_x.b_out.f": "", "wheel.steer_rot.x_x.in.e": "", "wheel.steer_rot.x_x.in.f": "", "wheel.steer_rot.x_x.out.e": "", "wheel.steer_rot.x_x.out.f": "", "wheel.steer_rot.x_y.b_in.e": "", "wheel.steer_rot.x_y.b_in.f": "", "wheel.steer_rot.x_y.b_out.e": "", "wheel.steer_rot.x_y.b_out.f": "", "wheel.steer_rot.x_y.in.e": "", "wheel.steer_rot.x_y.in.f": "", "wheel.steer_rot.x_y.out.e": "", "wheel.steer_rot.x_y.out.f": "", "wheel.steer_rot.y_x.b_in.e": "", "wheel.steer_rot.y_x.b_in.f": "", "wheel.steer_rot.y_x.b_out.e": "", "wheel.steer_rot.y_x.b_out.f": "", "wheel.steer_rot.y_x.in.e": "", "wheel.steer_rot.y_x.in.f": "", "wheel.steer_rot.y_x.out.e": "", "wheel.steer_rot.y_x.out.f": "", "wheel.steer_rot.y_y.b_in.e": "", "wheel.steer_rot.y_y.b_in.f": "", "wheel.steer_rot.y_y.b_out.e": "", "wheel.steer_rot.y_y.b_out.f": "", "wheel.steer_rot.y_y.in.e": "", "wheel.steer_rot.y_y.in.f": "", "wheel.steer_rot.y_y.out.e": "", "wheel.steer_rot.y_y.out.f": "", "wheel.tyre.n.e": "", "wheel.tyre.n.f": "", "wheel.tyre.t.e": "", "wheel.tyre.t.f": "", "wheel.tyre.w.e": "N*m", "wheel.tyre.w.f": "rad/s", "wheel.tyre_d.e": "N", "wheel.tyre_d.f": "m/s", "wheel.tyre_d.p": "N*s", "wheel.tyre_d.q": "m", "wheel.tyre_k.e": "N", "wheel.tyre_k.f": "m/s", "wheel.tyre_k.p": "N*s", "wheel.tyre_k.q": "m", "wheel.weight.e": "N", "wheel.weight.f": "m/s", "wheel.weight.p": "N*s", "wheel.weight.q": "m"}')
 SENSORS = {}
 
 
@@ -93,59 +93,59 @@ def rhs(t, x, u, p):
     wheel__level__x_x__out__f = wheel__M__x__f*math.cos(wheel__theta)
     wheel__level__x_y__out__f = wheel__M__y__f*math.sin(wheel__phi)*math.sin(wheel__theta)
     wheel__level__x_z__out__f = wheel__M__z__f*math.cos(wheel__phi)*math.sin(wheel__theta)
-    wheel__b9__x__f = wheel__level__x_x__out__f + wheel__level__x_y__out__f + wheel__level__x_z__out__f
-    wheel__steer_rot__y_x__out__f = -wheel__b9__x__f*math.sin(wheel__delta__x)
+    wheel__b13__x__f = wheel__level__x_x__out__f + wheel__level__x_y__out__f + wheel__level__x_z__out__f
+    wheel__steer_rot__y_x__out__f = -wheel__b13__x__f*math.sin(wheel__delta__x)
     wheel__level__y_y__out__f = wheel__M__y__f*math.cos(wheel__phi)
     wheel__level__y_z__out__f = -wheel__M__z__f*math.sin(wheel__phi)
-    wheel__b9__y__f = wheel__level__y_y__out__f + wheel__level__y_z__out__f
-    wheel__steer_rot__y_y__out__f = wheel__b9__y__f*math.cos(wheel__delta__x)
-    wheel__b15__y__f = wheel__steer_rot__y_x__out__f + wheel__steer_rot__y_y__out__f
+    wheel__b13__y__f = wheel__level__y_y__out__f + wheel__level__y_z__out__f
+    wheel__steer_rot__y_y__out__f = wheel__b13__y__f*math.cos(wheel__delta__x)
+    wheel__b19__y__f = wheel__steer_rot__y_x__out__f + wheel__steer_rot__y_y__out__f
     wheel__tyre_k__e = wheel__k_t*wheel__tyre_k__q
     wheel__level__z_x__out__f = -wheel__M__x__f*math.sin(wheel__theta)
     wheel__level__z_y__out__f = wheel__M__y__f*math.cos(wheel__theta)*math.sin(wheel__phi)
     wheel__level__z_z__out__f = wheel__M__z__f*math.cos(wheel__phi)*math.cos(wheel__theta)
-    wheel__b9__z__f = wheel__level__z_x__out__f + wheel__level__z_y__out__f + wheel__level__z_z__out__f
-    wheel__tyre_d__e = wheel__b9__z__f*wheel__d_t
+    wheel__b13__z__f = wheel__level__z_x__out__f + wheel__level__z_y__out__f + wheel__level__z_z__out__f
+    wheel__tyre_d__e = wheel__b13__z__f*wheel__d_t
     wheel__F_z = max(0, -wheel__tyre_d__e - wheel__tyre_k__e)
-    wheel__steer_rot__x_x__out__f = wheel__b9__x__f*math.cos(wheel__delta__x)
-    wheel__steer_rot__x_y__out__f = wheel__b9__y__f*math.sin(wheel__delta__x)
-    wheel__b15__x__f = wheel__steer_rot__x_x__out__f + wheel__steer_rot__x_y__out__f
-    wheel__v_s = math.sqrt(wheel__b15__y__f**2 + wheel__vs_eps**2 + (wheel__b15__x__f - wheel__r_w*wheel__spin__f)**2)
-    wheel__v_ref = max(wheel__b15__x__f, wheel__v_eps)
+    wheel__steer_rot__x_x__out__f = wheel__b13__x__f*math.cos(wheel__delta__x)
+    wheel__steer_rot__x_y__out__f = wheel__b13__y__f*math.sin(wheel__delta__x)
+    wheel__b19__x__f = wheel__steer_rot__x_x__out__f + wheel__steer_rot__x_y__out__f
+    wheel__v_s = math.sqrt(wheel__b19__y__f**2 + wheel__vs_eps**2 + (wheel__b19__x__f - wheel__r_w*wheel__spin__f)**2)
+    wheel__v_ref = max(wheel__b19__x__f, wheel__v_eps)
     wheel__mu = wheel__D*math.sin(wheel__C*math.atan(-wheel__E*(-math.atan(wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref))
-    wheel__tyre__n__e = wheel__F_z*wheel__b15__y__f*wheel__mu/wheel__v_s
-    wheel__ring_y__in__e = wheel__M__z__f*wheel__m_w*wheel__w_y
-    wheel__ring_z__out__e = wheel__M__y__f*wheel__m_w*wheel__w_z
-    wheel__tyre__t__e = wheel__F_z*wheel__mu*(wheel__b15__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s
+    wheel__tyre__n__e = wheel__F_z*wheel__b19__y__f*wheel__mu/wheel__v_s
+    wheel__tyre__t__e = wheel__F_z*wheel__mu*(wheel__b19__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s
     wheel__steer_rot__x_x__in__e = wheel__tyre__t__e*math.cos(wheel__delta__x)
     wheel__steer_rot__y_x__in__e = -wheel__tyre__n__e*math.sin(wheel__delta__x)
-    wheel__b13__e = wheel__steer_rot__x_x__in__e + wheel__steer_rot__y_x__in__e
-    wheel__level__x_x__in__e = wheel__b13__e*math.cos(wheel__theta)
-    wheel__weight__e = -wheel__g*wheel__m_w
-    wheel__b9__z__e = wheel__tyre_d__e + wheel__tyre_k__e - wheel__weight__e
-    wheel__level__z_x__in__e = -wheel__b9__z__e*math.sin(wheel__theta)
-    wheel__b8__x__e = wheel__level__x_x__in__e + wheel__level__z_x__in__e
-    wheel__b1__x__e = wheel__ring_z__out__e - wheel__b8__x__e - wheel__ring_y__in__e
-    wheel__ring_x__out__e = wheel__M__z__f*wheel__m_w*wheel__w_x
-    wheel__ring_z__in__e = wheel__M__x__f*wheel__m_w*wheel__w_z
-    wheel__level__x_y__in__e = wheel__b13__e*math.sin(wheel__phi)*math.sin(wheel__theta)
+    wheel__b17__e = wheel__steer_rot__x_x__in__e + wheel__steer_rot__y_x__in__e
+    wheel__level__x_y__in__e = wheel__b17__e*math.sin(wheel__phi)*math.sin(wheel__theta)
     wheel__steer_rot__x_y__in__e = wheel__tyre__t__e*math.sin(wheel__delta__x)
     wheel__steer_rot__y_y__in__e = wheel__tyre__n__e*math.cos(wheel__delta__x)
-    wheel__b14__e = wheel__steer_rot__x_y__in__e + wheel__steer_rot__y_y__in__e
-    wheel__level__y_y__in__e = wheel__b14__e*math.cos(wheel__phi)
-    wheel__level__z_y__in__e = wheel__b9__z__e*math.cos(wheel__theta)*math.sin(wheel__phi)
-    wheel__b8__y__e = wheel__level__x_y__in__e + wheel__level__y_y__in__e + wheel__level__z_y__in__e
-    wheel__b1__y__e = wheel__ring_x__out__e - wheel__b8__y__e - wheel__ring_z__in__e
+    wheel__b18__e = wheel__steer_rot__x_y__in__e + wheel__steer_rot__y_y__in__e
+    wheel__level__y_y__in__e = wheel__b18__e*math.cos(wheel__phi)
+    wheel__weight__e = -wheel__g*wheel__m_w
+    wheel__b13__z__e = wheel__tyre_d__e + wheel__tyre_k__e - wheel__weight__e
+    wheel__level__z_y__in__e = wheel__b13__z__e*math.cos(wheel__theta)*math.sin(wheel__phi)
+    wheel__b12__y__e = wheel__level__x_y__in__e + wheel__level__y_y__in__e + wheel__level__z_y__in__e
+    wheel__level__x_x__in__e = wheel__b17__e*math.cos(wheel__theta)
+    wheel__level__z_x__in__e = -wheel__b13__z__e*math.sin(wheel__theta)
+    wheel__b12__x__e = wheel__level__x_x__in__e + wheel__level__z_x__in__e
+    wheel__ring_y__in__e = wheel__M__z__f*wheel__m_w*wheel__w_y
+    wheel__ring_z__out__e = wheel__M__y__f*wheel__m_w*wheel__w_z
+    wheel__b1__x__e = wheel__ring_z__out__e - wheel__b12__x__e - wheel__ring_y__in__e
+    wheel__ring_x__out__e = wheel__M__z__f*wheel__m_w*wheel__w_x
+    wheel__ring_z__in__e = wheel__M__x__f*wheel__m_w*wheel__w_z
+    wheel__b1__y__e = wheel__ring_x__out__e - wheel__b12__y__e - wheel__ring_z__in__e
     wheel__ring_x__in__e = wheel__M__y__f*wheel__m_w*wheel__w_x
     wheel__ring_y__out__e = wheel__M__x__f*wheel__m_w*wheel__w_y
-    wheel__level__x_z__in__e = wheel__b13__e*math.cos(wheel__phi)*math.sin(wheel__theta)
-    wheel__level__y_z__in__e = -wheel__b14__e*math.sin(wheel__phi)
-    wheel__level__z_z__in__e = wheel__b9__z__e*math.cos(wheel__phi)*math.cos(wheel__theta)
-    wheel__b8__z__e = wheel__level__x_z__in__e + wheel__level__y_z__in__e + wheel__level__z_z__in__e
-    wheel__b1__z__e = wheel__ring_y__out__e - F_load - wheel__b8__z__e - wheel__ring_x__in__e
-    wheel__tyre__w__e = -wheel__F_z*wheel__mu*wheel__r_w*(wheel__b15__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s
-    wheel__b19__e = T_drive - wheel__tyre__w__e
-    return numpy.array([wheel__b1__x__e, wheel__b1__y__e, wheel__b1__z__e, wheel__b9__z__f, wheel__b19__e, 0])
+    wheel__level__x_z__in__e = wheel__b17__e*math.cos(wheel__phi)*math.sin(wheel__theta)
+    wheel__level__y_z__in__e = -wheel__b18__e*math.sin(wheel__phi)
+    wheel__level__z_z__in__e = wheel__b13__z__e*math.cos(wheel__phi)*math.cos(wheel__theta)
+    wheel__b12__z__e = wheel__level__x_z__in__e + wheel__level__y_z__in__e + wheel__level__z_z__in__e
+    wheel__b1__z__e = wheel__ring_y__out__e - F_load - wheel__b12__z__e - wheel__ring_x__in__e
+    wheel__tyre__w__e = -wheel__F_z*wheel__mu*wheel__r_w*(wheel__b19__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s
+    wheel__b23__e = T_drive - wheel__tyre__w__e
+    return numpy.array([wheel__b1__x__e, wheel__b1__y__e, wheel__b1__z__e, wheel__b13__z__f, wheel__b23__e, 0])
 
 
 JAC_SHAPE = (6, 6)
@@ -172,25 +172,25 @@ def jac_values(t, x, u, p):
     _d1_wheel__level__x_y__out__f = _d0_wheel__M__x__f*math.sin(wheel__phi)*math.sin(wheel__theta)
     wheel__level__x_z__out__f = wheel__M__z__f*math.cos(wheel__phi)*math.sin(wheel__theta)
     _d2_wheel__level__x_z__out__f = _d0_wheel__M__x__f*math.cos(wheel__phi)*math.sin(wheel__theta)
-    wheel__b9__x__f = wheel__level__x_x__out__f + wheel__level__x_y__out__f + wheel__level__x_z__out__f
-    wheel__steer_rot__y_x__out__f = -wheel__b9__x__f*math.sin(wheel__delta__x)
+    wheel__b13__x__f = wheel__level__x_x__out__f + wheel__level__x_y__out__f + wheel__level__x_z__out__f
+    wheel__steer_rot__y_x__out__f = -wheel__b13__x__f*math.sin(wheel__delta__x)
     _d0_wheel__steer_rot__y_x__out__f = -_d0_wheel__level__x_x__out__f*math.sin(wheel__delta__x)
     _d1_wheel__steer_rot__y_x__out__f = -_d1_wheel__level__x_y__out__f*math.sin(wheel__delta__x)
     _d2_wheel__steer_rot__y_x__out__f = -_d2_wheel__level__x_z__out__f*math.sin(wheel__delta__x)
-    _d5_wheel__steer_rot__y_x__out__f = -wheel__b9__x__f*math.cos(wheel__delta__x)
+    _d5_wheel__steer_rot__y_x__out__f = -wheel__b13__x__f*math.cos(wheel__delta__x)
     wheel__level__y_y__out__f = wheel__M__y__f*math.cos(wheel__phi)
     _d1_wheel__level__y_y__out__f = _d0_wheel__M__x__f*math.cos(wheel__phi)
     wheel__level__y_z__out__f = -wheel__M__z__f*math.sin(wheel__phi)
     _d2_wheel__level__y_z__out__f = -_d0_wheel__M__x__f*math.sin(wheel__phi)
-    wheel__b9__y__f = wheel__level__y_y__out__f + wheel__level__y_z__out__f
-    wheel__steer_rot__y_y__out__f = wheel__b9__y__f*math.cos(wheel__delta__x)
+    wheel__b13__y__f = wheel__level__y_y__out__f + wheel__level__y_z__out__f
+    wheel__steer_rot__y_y__out__f = wheel__b13__y__f*math.cos(wheel__delta__x)
     _d1_wheel__steer_rot__y_y__out__f = _d1_wheel__level__y_y__out__f*math.cos(wheel__delta__x)
     _d2_wheel__steer_rot__y_y__out__f = _d2_wheel__level__y_z__out__f*math.cos(wheel__delta__x)
-    _d5_wheel__steer_rot__y_y__out__f = -wheel__b9__y__f*math.sin(wheel__delta__x)
-    wheel__b15__y__f = wheel__steer_rot__y_x__out__f + wheel__steer_rot__y_y__out__f
-    _d1_wheel__b15__y__f = _d1_wheel__steer_rot__y_x__out__f + _d1_wheel__steer_rot__y_y__out__f
-    _d2_wheel__b15__y__f = _d2_wheel__steer_rot__y_x__out__f + _d2_wheel__steer_rot__y_y__out__f
-    _d5_wheel__b15__y__f = _d5_wheel__steer_rot__y_x__out__f + _d5_wheel__steer_rot__y_y__out__f
+    _d5_wheel__steer_rot__y_y__out__f = -wheel__b13__y__f*math.sin(wheel__delta__x)
+    wheel__b19__y__f = wheel__steer_rot__y_x__out__f + wheel__steer_rot__y_y__out__f
+    _d1_wheel__b19__y__f = _d1_wheel__steer_rot__y_x__out__f + _d1_wheel__steer_rot__y_y__out__f
+    _d2_wheel__b19__y__f = _d2_wheel__steer_rot__y_x__out__f + _d2_wheel__steer_rot__y_y__out__f
+    _d5_wheel__b19__y__f = _d5_wheel__steer_rot__y_x__out__f + _d5_wheel__steer_rot__y_y__out__f
     wheel__tyre_k__e = wheel__k_t*wheel__tyre_k__q
     wheel__level__z_x__out__f = -wheel__M__x__f*math.sin(wheel__theta)
     _d0_wheel__level__z_x__out__f = -_d0_wheel__M__x__f*math.sin(wheel__theta)
@@ -198,8 +198,8 @@ def jac_values(t, x, u, p):
     _d1_wheel__level__z_y__out__f = _d0_wheel__M__x__f*math.cos(wheel__theta)*math.sin(wheel__phi)
     wheel__level__z_z__out__f = wheel__M__z__f*math.cos(wheel__phi)*math.cos(wheel__theta)
     _d2_wheel__level__z_z__out__f = _d0_wheel__M__x__f*math.cos(wheel__phi)*math.cos(wheel__theta)
-    wheel__b9__z__f = wheel__level__z_x__out__f + wheel__level__z_y__out__f + wheel__level__z_z__out__f
-    wheel__tyre_d__e = wheel__b9__z__f*wheel__d_t
+    wheel__b13__z__f = wheel__level__z_x__out__f + wheel__level__z_y__out__f + wheel__level__z_z__out__f
+    wheel__tyre_d__e = wheel__b13__z__f*wheel__d_t
     _d0_wheel__tyre_d__e = _d0_wheel__level__z_x__out__f*wheel__d_t
     _d1_wheel__tyre_d__e = _d1_wheel__level__z_y__out__f*wheel__d_t
     _d2_wheel__tyre_d__e = _d2_wheel__level__z_z__out__f*wheel__d_t
@@ -208,52 +208,50 @@ def jac_values(t, x, u, p):
     _d1_wheel__F_z = _d1_wheel__tyre_d__e*(((0) if (wheel__tyre_d__e + wheel__tyre_k__e >= 0) else (-1)))
     _d2_wheel__F_z = _d2_wheel__tyre_d__e*(((0) if (wheel__tyre_d__e + wheel__tyre_k__e >= 0) else (-1)))
     _d3_wheel__F_z = wheel__k_t*(((0) if (wheel__tyre_d__e + wheel__tyre_k__e >= 0) else (-1)))
-    wheel__steer_rot__x_x__out__f = wheel__b9__x__f*math.cos(wheel__delta__x)
+    wheel__steer_rot__x_x__out__f = wheel__b13__x__f*math.cos(wheel__delta__x)
     _d0_wheel__steer_rot__x_x__out__f = _d0_wheel__level__x_x__out__f*math.cos(wheel__delta__x)
     _d1_wheel__steer_rot__x_x__out__f = _d1_wheel__level__x_y__out__f*math.cos(wheel__delta__x)
     _d2_wheel__steer_rot__x_x__out__f = _d2_wheel__level__x_z__out__f*math.cos(wheel__delta__x)
-    _d5_wheel__steer_rot__x_x__out__f = -wheel__b9__x__f*math.sin(wheel__delta__x)
-    wheel__steer_rot__x_y__out__f = wheel__b9__y__f*math.sin(wheel__delta__x)
+    _d5_wheel__steer_rot__x_x__out__f = -wheel__b13__x__f*math.sin(wheel__delta__x)
+    wheel__steer_rot__x_y__out__f = wheel__b13__y__f*math.sin(wheel__delta__x)
     _d1_wheel__steer_rot__x_y__out__f = _d1_wheel__level__y_y__out__f*math.sin(wheel__delta__x)
     _d2_wheel__steer_rot__x_y__out__f = _d2_wheel__level__y_z__out__f*math.sin(wheel__delta__x)
-    _d5_wheel__steer_rot__x_y__out__f = wheel__b9__y__f*math.cos(wheel__delta__x)
-    wheel__b15__x__f = wheel__steer_rot__x_x__out__f + wheel__steer_rot__x_y__out__f
-    _d1_wheel__b15__x__f = _d1_wheel__steer_rot__x_x__out__f + _d1_wheel__steer_rot__x_y__out__f
-    _d2_wheel__b15__x__f = _d2_wheel__steer_rot__x_x__out__f + _d2_wheel__steer_rot__x_y__out__f
-    _d5_wheel__b15__x__f = _d5_wheel__steer_rot__x_x__out__f + _d5_wheel__steer_rot__x_y__out__f
-    wheel__v_s = math.sqrt(wheel__b15__y__f**2 + wheel__vs_eps**2 + (wheel__b15__x__f - wheel__r_w*wheel__spin__f)**2)
-    _d0_wheel__v_s = _d0_wheel__steer_rot__x_x__out__f*((((1/2)*(2*wheel__b15__x__f - 2*wheel__r_w*wheel__spin__f)/math.sqrt(wheel__b15__y__f**2 + wheel__vs_eps**2 + (wheel__b15__x__f - wheel__r_w*wheel__spin__f)**2)) if (wheel__b15__y__f**2 + wheel__vs_eps**2 + (wheel__b15__x__f - wheel__r_w*wheel__spin__f)**2 != 0) else (0))) + _d0_wheel__steer_rot__y_x__out__f*(((wheel__b15__y__f/math.sqrt(wheel__b15__y__f**2 + wheel__vs_eps**2 + (wheel__b15__x__f - wheel__r_w*wheel__spin__f)**2)) if (wheel__b15__y__f**2 + wheel__vs_eps**2 + (wheel__b15__x__f - wheel__r_w*wheel__spin__f)**2 != 0) else (0)))
-    _d1_wheel__v_s = _d1_wheel__b15__x__f*((((1/2)*(2*wheel__b15__x__f - 2*wheel__r_w*wheel__spin__f)/math.sqrt(wheel__b15__y__f**2 + wheel__vs_eps**2 + (wheel__b15__x__f - wheel__r_w*wheel__spin__f)**2)) if (wheel__b15__y__f**2 + wheel__vs_eps**2 + (wheel__b15__x__f - wheel__r_w*wheel__spin__f)**2 != 0) else (0))) + _d1_wheel__b15__y__f*(((wheel__b15__y__f/math.sqrt(wheel__b15__y__f**2 + wheel__vs_eps**2 + (wheel__b15__x__f - wheel__r_w*wheel__spin__f)**2)) if (wheel__b15__y__f**2 + wheel__vs_eps**2 + (wheel__b15__x__f - wheel__r_w*wheel__spin__f)**2 != 0) else (0)))
-    _d2_wheel__v_s = _d2_wheel__b15__x__f*((((1/2)*(2*wheel__b15__x__f - 2*wheel__r_w*wheel__spin__f)/math.sqrt(wheel__b15__y__f**2 + wheel__vs_eps**2 + (wheel__b15__x__f - wheel__r_w*wheel__spin__f)**2)) if (wheel__b15__y__f**2 + wheel__vs_eps**2 + (wheel__b15__x__f - wheel__r_w*wheel__spin__f)**2 != 0) else (0))) + _d2_wheel__b15__y__f*(((wheel__b15__y__f/math.sqrt(wheel__b15__y__f**2 + wheel__vs_eps**2 + (wheel__b15__x__f - wheel__r_w*wheel__spin__f)**2)) if (wheel__b15__y__f**2 + wheel__vs_eps**2 + (wheel__b15__x__f - wheel__r_w*wheel__spin__f)**2 != 0) else (0)))
-    _d4_wheel__v_s = _d4_wheel__spin__f*(((-(1/2)*wheel__r_w*(2*wheel__b15__x__f - 2*wheel__r_w*wheel__spin__f)/math.sqrt(wheel__b15__y__f**2 + wheel__vs_eps**2 + (wheel__b15__x__f - wheel__r_w*wheel__spin__f)**2)) if (wheel__b15__y__f**2 + wheel__vs_eps**2 + (wheel__b15__x__f - wheel__r_w*wheel__spin__f)**2 != 0) else (0)))
-    _d5_wheel__v_s = _d5_wheel__b15__x__f*((((1/2)*(2*wheel__b15__x__f - 2*wheel__r_w*wheel__spin__f)/math.sqrt(wheel__b15__y__f**2 + wheel__vs_eps**2 + (wheel__b15__x__f - wheel__r_w*wheel__spin__f)**2)) if (wheel__b15__y__f**2 + wheel__vs_eps**2 + (wheel__b15__x__f - wheel__r_w*wheel__spin__f)**2 != 0) else (0))) + _d5_wheel__b15__y__f*(((wheel__b15__y__f/math.sqrt(wheel__b15__y__f**2 + wheel__vs_eps**2 + (wheel__b15__x__f - wheel__r_w*wheel__spin__f)**2)) if (wheel__b15__y__f**2 + wheel__vs_eps**2 + (wheel__b15__x__f - wheel__r_w*wheel__spin__f)**2 != 0) else (0)))
-    wheel__v_ref = max(wheel__b15__x__f, wheel__v_eps)
-    _d0_wheel__v_ref = _d0_wheel__steer_rot__x_x__out__f*(((1) if (wheel__b15__x__f >= wheel__v_eps) else (0)))
-    _d1_wheel__v_ref = _d1_wheel__b15__x__f*(((1) if (wheel__b15__x__f >= wheel__v_eps) else (0)))
-    _d2_wheel__v_ref = _d2_wheel__b15__x__f*(((1) if (wheel__b15__x__f >= wheel__v_eps) else (0)))
-    _d5_wheel__v_ref = _d5_wheel__b15__x__f*(((1) if (wheel__b15__x__f >= wheel__v_eps) else (0)))
+    _d5_wheel__steer_rot__x_y__out__f = wheel__b13__y__f*math.cos(wheel__delta__x)
+    wheel__b19__x__f = wheel__steer_rot__x_x__out__f + wheel__steer_rot__x_y__out__f
+    _d1_wheel__b19__x__f = _d1_wheel__steer_rot__x_x__out__f + _d1_wheel__steer_rot__x_y__out__f
+    _d2_wheel__b19__x__f = _d2_wheel__steer_rot__x_x__out__f + _d2_wheel__steer_rot__x_y__out__f
+    _d5_wheel__b19__x__f = _d5_wheel__steer_rot__x_x__out__f + _d5_wheel__steer_rot__x_y__out__f
+    wheel__v_s = math.sqrt(wheel__b19__y__f**2 + wheel__vs_eps**2 + (wheel__b19__x__f - wheel__r_w*wheel__spin__f)**2)
+    _d0_wheel__v_s = _d0_wheel__steer_rot__x_x__out__f*((((1/2)*(2*wheel__b19__x__f - 2*wheel__r_w*wheel__spin__f)/math.sqrt(wheel__b19__y__f**2 + wheel__vs_eps**2 + (wheel__b19__x__f - wheel__r_w*wheel__spin__f)**2)) if (wheel__b19__y__f**2 + wheel__vs_eps**2 + (wheel__b19__x__f - wheel__r_w*wheel__spin__f)**2 != 0) else (0))) + _d0_wheel__steer_rot__y_x__out__f*(((wheel__b19__y__f/math.sqrt(wheel__b19__y__f**2 + wheel__vs_eps**2 + (wheel__b19__x__f - wheel__r_w*wheel__spin__f)**2)) if (wheel__b19__y__f**2 + wheel__vs_eps**2 + (wheel__b19__x__f - wheel__r_w*wheel__spin__f)**2 != 0) else (0)))
+    _d1_wheel__v_s = _d1_wheel__b19__x__f*((((1/2)*(2*wheel__b19__x__f - 2*wheel__r_w*wheel__spin__f)/math.sqrt(wheel__b19__y__f**2 + wheel__vs_eps**2 + (wheel__b19__x__f - wheel__r_w*wheel__spin__f)**2)) if (wheel__b19__y__f**2 + wheel__vs_eps**2 + (wheel__b19__x__f - wheel__r_w*wheel__spin__f)**2 != 0) else (0))) + _d1_wheel__b19__y__f*(((wheel__b19__y__f/math.sqrt(wheel__b19__y__f**2 + wheel__vs_eps**2 + (wheel__b19__x__f - wheel__r_w*wheel__spin__f)**2)) if (wheel__b19__y__f**2 + wheel__vs_eps**2 + (wheel__b19__x__f - wheel__r_w*wheel__spin__f)**2 != 0) else (0)))
+    _d2_wheel__v_s = _d2_wheel__b19__x__f*((((1/2)*(2*wheel__b19__x__f - 2*wheel__r_w*wheel__spin__f)/math.sqrt(wheel__b19__y__f**2 + wheel__vs_eps**2 + (wheel__b19__x__f - wheel__r_w*wheel__spin__f)**2)) if (wheel__b19__y__f**2 + wheel__vs_eps**2 + (wheel__b19__x__f - wheel__r_w*wheel__spin__f)**2 != 0) else (0))) + _d2_wheel__b19__y__f*(((wheel__b19__y__f/math.sqrt(wheel__b19__y__f**2 + wheel__vs_eps**2 + (wheel__b19__x__f - wheel__r_w*wheel__spin__f)**2)) if (wheel__b19__y__f**2 + wheel__vs_eps**2 + (wheel__b19__x__f - wheel__r_w*wheel__spin__f)**2 != 0) else (0)))
+    _d4_wheel__v_s = _d4_wheel__spin__f*(((-(1/2)*wheel__r_w*(2*wheel__b19__x__f - 2*wheel__r_w*wheel__spin__f)/math.sqrt(wheel__b19__y__f**2 + wheel__vs_eps**2 + (wheel__b19__x__f - wheel__r_w*wheel__spin__f)**2)) if (wheel__b19__y__f**2 + wheel__vs_eps**2 + (wheel__b19__x__f - wheel__r_w*wheel__spin__f)**2 != 0) else (0)))
+    _d5_wheel__v_s = _d5_wheel__b19__x__f*((((1/2)*(2*wheel__b19__x__f - 2*wheel__r_w*wheel__spin__f)/math.sqrt(wheel__b19__y__f**2 + wheel__vs_eps**2 + (wheel__b19__x__f - wheel__r_w*wheel__spin__f)**2)) if (wheel__b19__y__f**2 + wheel__vs_eps**2 + (wheel__b19__x__f - wheel__r_w*wheel__spin__f)**2 != 0) else (0))) + _d5_wheel__b19__y__f*(((wheel__b19__y__f/math.sqrt(wheel__b19__y__f**2 + wheel__vs_eps**2 + (wheel__b19__x__f - wheel__r_w*wheel__spin__f)**2)) if (wheel__b19__y__f**2 + wheel__vs_eps**2 + (wheel__b19__x__f - wheel__r_w*wheel__spin__f)**2 != 0) else (0)))
+    wheel__v_ref = max(wheel__b19__x__f, wheel__v_eps)
+    _d0_wheel__v_ref = _d0_wheel__steer_rot__x_x__out__f*(((1) if (wheel__b19__x__f >= wheel__v_eps) else (0)))
+    _d1_wheel__v_ref = _d1_wheel__b19__x__f*(((1) if (wheel__b19__x__f >= wheel__v_eps) else (0)))
+    _d2_wheel__v_ref = _d2_wheel__b19__x__f*(((1) if (wheel__b19__x__f >= wheel__v_eps) else (0)))
+    _d5_wheel__v_ref = _d5_wheel__b19__x__f*(((1) if (wheel__b19__x__f >= wheel__v_eps) else (0)))
     wheel__mu = wheel__D*math.sin(wheel__C*math.atan(-wheel__E*(-math.atan(wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref))
     _d0_wheel__mu = _d0_wheel__v_ref*wheel__C*wheel__D*(-wheel__E*(-wheel__B*wheel__v_s/wheel__v_ref**2 + wheel__B*wheel__v_s/(wheel__v_ref**2*(1 + wheel__B**2*wheel__v_s**2/wheel__v_ref**2))) - wheel__B*wheel__v_s/wheel__v_ref**2)*math.cos(wheel__C*math.atan(-wheel__E*(-math.atan(wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref))/(1 + (-wheel__E*(-math.atan(wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref)**2) + _d0_wheel__v_s*wheel__C*wheel__D*(wheel__B/wheel__v_ref - wheel__E*(wheel__B/wheel__v_ref - wheel__B/(wheel__v_ref*(1 + wheel__B**2*wheel__v_s**2/wheel__v_ref**2))))*math.cos(wheel__C*math.atan(-wheel__E*(-math.atan(wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref))/(1 + (-wheel__E*(-math.atan(wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref)**2)
     _d1_wheel__mu = _d1_wheel__v_ref*wheel__C*wheel__D*(-wheel__E*(-wheel__B*wheel__v_s/wheel__v_ref**2 + wheel__B*wheel__v_s/(wheel__v_ref**2*(1 + wheel__B**2*wheel__v_s**2/wheel__v_ref**2))) - wheel__B*wheel__v_s/wheel__v_ref**2)*math.cos(wheel__C*math.atan(-wheel__E*(-math.atan(wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref))/(1 + (-wheel__E*(-math.atan(wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref)**2) + _d1_wheel__v_s*wheel__C*wheel__D*(wheel__B/wheel__v_ref - wheel__E*(wheel__B/wheel__v_ref - wheel__B/(wheel__v_ref*(1 + wheel__B**2*wheel__v_s**2/wheel__v_ref**2))))*math.cos(wheel__C*math.atan(-wheel__E*(-math.atan(wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref))/(1 + (-wheel__E*(-math.atan(wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref)**2)
     _d2_wheel__mu = _d2_wheel__v_ref*wheel__C*wheel__D*(-wheel__E*(-wheel__B*wheel__v_s/wheel__v_ref**2 + wheel__B*wheel__v_s/(wheel__v_ref**2*(1 + wheel__B**2*wheel__v_s**2/wheel__v_ref**2))) - wheel__B*wheel__v_s/wheel__v_ref**2)*math.cos(wheel__C*math.atan(-wheel__E*(-math.atan(wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref))/(1 + (-wheel__E*(-math.atan(wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref)**2) + _d2_wheel__v_s*wheel__C*wheel__D*(wheel__B/wheel__v_ref - wheel__E*(wheel__B/wheel__v_ref - wheel__B/(wheel__v_ref*(1 + wheel__B**2*wheel__v_s**2/wheel__v_ref**2))))*math.cos(wheel__C*math.atan(-wheel__E*(-math.atan(wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref))/(1 + (-wheel__E*(-math.atan(wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref)**2)
     _d4_wheel__mu = _d4_wheel__v_s*wheel__C*wheel__D*(wheel__B/wheel__v_ref - wheel__E*(wheel__B/wheel__v_ref - wheel__B/(wheel__v_ref*(1 + wheel__B**2*wheel__v_s**2/wheel__v_ref**2))))*math.cos(wheel__C*math.atan(-wheel__E*(-math.atan(wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref))/(1 + (-wheel__E*(-math.atan(wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref)**2)
     _d5_wheel__mu = _d5_wheel__v_ref*wheel__C*wheel__D*(-wheel__E*(-wheel__B*wheel__v_s/wheel__v_ref**2 + wheel__B*wheel__v_s/(wheel__v_ref**2*(1 + wheel__B**2*wheel__v_s**2/wheel__v_ref**2))) - wheel__B*wheel__v_s/wheel__v_ref**2)*math.cos(wheel__C*math.atan(-wheel__E*(-math.atan(wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref))/(1 + (-wheel__E*(-math.atan(wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref)**2) + _d5_wheel__v_s*wheel__C*wheel__D*(wheel__B/wheel__v_ref - wheel__E*(wheel__B/wheel__v_ref - wheel__B/(wheel__v_ref*(1 + wheel__B**2*wheel__v_s**2/wheel__v_ref**2))))*math.cos(wheel__C*math.atan(-wheel__E*(-math.atan(wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref))/(1 + (-wheel__E*(-math.atan(wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref)**2)
-    wheel__tyre__n__e = wheel__F_z*wheel__b15__y__f*wheel__mu/wheel__v_s
-    _d0_wheel__tyre__n__e = _d0_wheel__F_z*wheel__b15__y__f*wheel__mu/wheel__v_s + _d0_wheel__mu*wheel__F_z*wheel__b15__y__f/wheel__v_s + _d0_wheel__steer_rot__y_x__out__f*wheel__F_z*wheel__mu/wheel__v_s - _d0_wheel__v_s*wheel__F_z*wheel__b15__y__f*wheel__mu/wheel__v_s**2
-    _d1_wheel__tyre__n__e = _d1_wheel__F_z*wheel__b15__y__f*wheel__mu/wheel__v_s + _d1_wheel__b15__y__f*wheel__F_z*wheel__mu/wheel__v_s + _d1_wheel__mu*wheel__F_z*wheel__b15__y__f/wheel__v_s - _d1_wheel__v_s*wheel__F_z*wheel__b15__y__f*wheel__mu/wheel__v_s**2
-    _d2_wheel__tyre__n__e = _d2_wheel__F_z*wheel__b15__y__f*wheel__mu/wheel__v_s + _d2_wheel__b15__y__f*wheel__F_z*wheel__mu/wheel__v_s + _d2_wheel__mu*wheel__F_z*wheel__b15__y__f/wheel__v_s - _d2_wheel__v_s*wheel__F_z*wheel__b15__y__f*wheel__mu/wheel__v_s**2
-    _d3_wheel__tyre__n__e = _d3_wheel__F_z*wheel__b15__y__f*wheel__mu/wheel__v_s
-    _d4_wheel__tyre__n__e = _d4_wheel__mu*wheel__F_z*wheel__b15__y__f/wheel__v_s - _d4_wheel__v_s*wheel__F_z*wheel__b15__y__f*wheel__mu/wheel__v_s**2
-    _d5_wheel__tyre__n__e = _d5_wheel__b15__y__f*wheel__F_z*wheel__mu/wheel__v_s + _d5_wheel__mu*wheel__F_z*wheel__b15__y__f/wheel__v_s - _d5_wheel__v_s*wheel__F_z*wheel__b15__y__f*wheel__mu/wheel__v_s**2
-    _d2_wheel__ring_y__in__e = _d0_wheel__M__x__f*wheel__m_w*wheel__w_y
-    _d1_wheel__ring_z__out__e = _d0_wheel__M__x__f*wheel__m_w*wheel__w_z
-    wheel__tyre__t__e = wheel__F_z*wheel__mu*(wheel__b15__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s
-    _d0_wheel__tyre__t__e = _d0_wheel__F_z*wheel__mu*(wheel__b15__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s + _d0_wheel__mu*wheel__F_z*(wheel__b15__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s + _d0_wheel__steer_rot__x_x__out__f*wheel__F_z*wheel__mu/wheel__v_s - _d0_wheel__v_s*wheel__F_z*wheel__mu*(wheel__b15__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s**2
-    _d1_wheel__tyre__t__e = _d1_wheel__F_z*wheel__mu*(wheel__b15__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s + _d1_wheel__b15__x__f*wheel__F_z*wheel__mu/wheel__v_s + _d1_wheel__mu*wheel__F_z*(wheel__b15__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s - _d1_wheel__v_s*wheel__F_z*wheel__mu*(wheel__b15__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s**2
-    _d2_wheel__tyre__t__e = _d2_wheel__F_z*wheel__mu*(wheel__b15__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s + _d2_wheel__b15__x__f*wheel__F_z*wheel__mu/wheel__v_s + _d2_wheel__mu*wheel__F_z*(wheel__b15__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s - _d2_wheel__v_s*wheel__F_z*wheel__mu*(wheel__b15__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s**2
-    _d3_wheel__tyre__t__e = _d3_wheel__F_z*wheel__mu*(wheel__b15__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s
-    _d4_wheel__tyre__t__e = _d4_wheel__mu*wheel__F_z*(wheel__b15__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s - _d4_wheel__spin__f*wheel__F_z*wheel__mu*wheel__r_w/wheel__v_s - _d4_wheel__v_s*wheel__F_z*wheel__mu*(wheel__b15__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s**2
-    _d5_wheel__tyre__t__e = _d5_wheel__b15__x__f*wheel__F_z*wheel__mu/wheel__v_s + _d5_wheel__mu*wheel__F_z*(wheel__b15__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s - _d5_wheel__v_s*wheel__F_z*wheel__mu*(wheel__b15__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s**2
+    wheel__tyre__n__e = wheel__F_z*wheel__b19__y__f*wheel__mu/wheel__v_s
+    _d0_wheel__tyre__n__e = _d0_wheel__F_z*wheel__b19__y__f*wheel__mu/wheel__v_s + _d0_wheel__mu*wheel__F_z*wheel__b19__y__f/wheel__v_s + _d0_wheel__steer_rot__y_x__out__f*wheel__F_z*wheel__mu/wheel__v_s - _d0_wheel__v_s*wheel__F_z*wheel__b19__y__f*wheel__mu/wheel__v_s**2
+    _d1_wheel__tyre__n__e = _d1_wheel__F_z*wheel__b19__y__f*wheel__mu/wheel__v_s + _d1_wheel__b19__y__f*wheel__F_z*wheel__mu/wheel__v_s + _d1_wheel__mu*wheel__F_z*wheel__b19__y__f/wheel__v_s - _d1_wheel__v_s*wheel__F_z*wheel__b19__y__f*wheel__mu/wheel__v_s**2
+    _d2_wheel__tyre__n__e = _d2_wheel__F_z*wheel__b19__y__f*wheel__mu/wheel__v_s + _d2_wheel__b19__y__f*wheel__F_z*wheel__mu/wheel__v_s + _d2_wheel__mu*wheel__F_z*wheel__b19__y__f/wheel__v_s - _d2_wheel__v_s*wheel__F_z*wheel__b19__y__f*wheel__mu/wheel__v_s**2
+    _d3_wheel__tyre__n__e = _d3_wheel__F_z*wheel__b19__y__f*wheel__mu/wheel__v_s
+    _d4_wheel__tyre__n__e = _d4_wheel__mu*wheel__F_z*wheel__b19__y__f/wheel__v_s - _d4_wheel__v_s*wheel__F_z*wheel__b19__y__f*wheel__mu/wheel__v_s**2
+    _d5_wheel__tyre__n__e = _d5_wheel__b19__y__f*wheel__F_z*wheel__mu/wheel__v_s + _d5_wheel__mu*wheel__F_z*wheel__b19__y__f/wheel__v_s - _d5_wheel__v_s*wheel__F_z*wheel__b19__y__f*wheel__mu/wheel__v_s**2
+    wheel__tyre__t__e = wheel__F_z*wheel__mu*(wheel__b19__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s
+    _d0_wheel__tyre__t__e = _d0_wheel__F_z*wheel__mu*(wheel__b19__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s + _d0_wheel__mu*wheel__F_z*(wheel__b19__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s + _d0_wheel__steer_rot__x_x__out__f*wheel__F_z*wheel__mu/wheel__v_s - _d0_wheel__v_s*wheel__F_z*wheel__mu*(wheel__b19__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s**2
+    _d1_wheel__tyre__t__e = _d1_wheel__F_z*wheel__mu*(wheel__b19__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s + _d1_wheel__b19__x__f*wheel__F_z*wheel__mu/wheel__v_s + _d1_wheel__mu*wheel__F_z*(wheel__b19__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s - _d1_wheel__v_s*wheel__F_z*wheel__mu*(wheel__b19__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s**2
+    _d2_wheel__tyre__t__e = _d2_wheel__F_z*wheel__mu*(wheel__b19__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s + _d2_wheel__b19__x__f*wheel__F_z*wheel__mu/wheel__v_s + _d2_wheel__mu*wheel__F_z*(wheel__b19__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s - _d2_wheel__v_s*wheel__F_z*wheel__mu*(wheel__b19__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s**2
+    _d3_wheel__tyre__t__e = _d3_wheel__F_z*wheel__mu*(wheel__b19__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s
+    _d4_wheel__tyre__t__e = _d4_wheel__mu*wheel__F_z*(wheel__b19__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s - _d4_wheel__spin__f*wheel__F_z*wheel__mu*wheel__r_w/wheel__v_s - _d4_wheel__v_s*wheel__F_z*wheel__mu*(wheel__b19__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s**2
+    _d5_wheel__tyre__t__e = _d5_wheel__b19__x__f*wheel__F_z*wheel__mu/wheel__v_s + _d5_wheel__mu*wheel__F_z*(wheel__b19__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s - _d5_wheel__v_s*wheel__F_z*wheel__mu*(wheel__b19__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s**2
     _d0_wheel__steer_rot__x_x__in__e = _d0_wheel__tyre__t__e*math.cos(wheel__delta__x)
     _d1_wheel__steer_rot__x_x__in__e = _d1_wheel__tyre__t__e*math.cos(wheel__delta__x)
     _d2_wheel__steer_rot__x_x__in__e = _d2_wheel__tyre__t__e*math.cos(wheel__delta__x)
@@ -266,35 +264,18 @@ def jac_values(t, x, u, p):
     _d3_wheel__steer_rot__y_x__in__e = -_d3_wheel__tyre__n__e*math.sin(wheel__delta__x)
     _d4_wheel__steer_rot__y_x__in__e = -_d4_wheel__tyre__n__e*math.sin(wheel__delta__x)
     _d5_wheel__steer_rot__y_x__in__e = -_d5_wheel__tyre__n__e*math.sin(wheel__delta__x) - wheel__tyre__n__e*math.cos(wheel__delta__x)
-    _d0_wheel__b13__e = _d0_wheel__steer_rot__x_x__in__e + _d0_wheel__steer_rot__y_x__in__e
-    _d1_wheel__b13__e = _d1_wheel__steer_rot__x_x__in__e + _d1_wheel__steer_rot__y_x__in__e
-    _d2_wheel__b13__e = _d2_wheel__steer_rot__x_x__in__e + _d2_wheel__steer_rot__y_x__in__e
-    _d3_wheel__b13__e = _d3_wheel__steer_rot__x_x__in__e + _d3_wheel__steer_rot__y_x__in__e
-    _d4_wheel__b13__e = _d4_wheel__steer_rot__x_x__in__e + _d4_wheel__steer_rot__y_x__in__e
-    _d5_wheel__b13__e = _d5_wheel__steer_rot__x_x__in__e + _d5_wheel__steer_rot__y_x__in__e
-    _d0_wheel__level__x_x__in__e = _d0_wheel__b13__e*math.cos(wheel__theta)
-    _d1_wheel__level__x_x__in__e = _d1_wheel__b13__e*math.cos(wheel__theta)
-    _d2_wheel__level__x_x__in__e = _d2_wheel__b13__e*math.cos(wheel__theta)
-    _d3_wheel__level__x_x__in__e = _d3_wheel__b13__e*math.cos(wheel__theta)
-    _d4_wheel__level__x_x__in__e = _d4_wheel__b13__e*math.cos(wheel__theta)
-    _d5_wheel__level__x_x__in__e = _d5_wheel__b13__e*math.cos(wheel__theta)
-    _d0_wheel__level__z_x__in__e = -_d0_wheel__tyre_d__e*math.sin(wheel__theta)
-    _d1_wheel__level__z_x__in__e = -_d1_wheel__tyre_d__e*math.sin(wheel__theta)
-    _d2_wheel__level__z_x__in__e = -_d2_wheel__tyre_d__e*math.sin(wheel__theta)
-    _d3_wheel__level__z_x__in__e = -wheel__k_t*math.sin(wheel__theta)
-    _d0_wheel__b8__x__e = _d0_wheel__level__x_x__in__e + _d0_wheel__level__z_x__in__e
-    _d1_wheel__b8__x__e = _d1_wheel__level__x_x__in__e + _d1_wheel__level__z_x__in__e
-    _d2_wheel__b8__x__e = _d2_wheel__level__x_x__in__e + _d2_wheel__level__z_x__in__e
-    _d3_wheel__b8__x__e = _d3_wheel__level__x_x__in__e + _d3_wheel__level__z_x__in__e
-    _d1_wheel__b1__x__e = _d1_wheel__ring_z__out__e - _d1_wheel__b8__x__e
-    _d2_wheel__b1__x__e = -_d2_wheel__b8__x__e - _d2_wheel__ring_y__in__e
-    _d2_wheel__ring_x__out__e = _d0_wheel__M__x__f*wheel__m_w*wheel__w_x
-    _d0_wheel__level__x_y__in__e = _d0_wheel__b13__e*math.sin(wheel__phi)*math.sin(wheel__theta)
-    _d1_wheel__level__x_y__in__e = _d1_wheel__b13__e*math.sin(wheel__phi)*math.sin(wheel__theta)
-    _d2_wheel__level__x_y__in__e = _d2_wheel__b13__e*math.sin(wheel__phi)*math.sin(wheel__theta)
-    _d3_wheel__level__x_y__in__e = _d3_wheel__b13__e*math.sin(wheel__phi)*math.sin(wheel__theta)
-    _d4_wheel__level__x_y__in__e = _d4_wheel__b13__e*math.sin(wheel__phi)*math.sin(wheel__theta)
-    _d5_wheel__level__x_y__in__e = _d5_wheel__b13__e*math.sin(wheel__phi)*math.sin(wheel__theta)
+    _d0_wheel__b17__e = _d0_wheel__steer_rot__x_x__in__e + _d0_wheel__steer_rot__y_x__in__e
+    _d1_wheel__b17__e = _d1_wheel__steer_rot__x_x__in__e + _d1_wheel__steer_rot__y_x__in__e
+    _d2_wheel__b17__e = _d2_wheel__steer_rot__x_x__in__e + _d2_wheel__steer_rot__y_x__in__e
+    _d3_wheel__b17__e = _d3_wheel__steer_rot__x_x__in__e + _d3_wheel__steer_rot__y_x__in__e
+    _d4_wheel__b17__e = _d4_wheel__steer_rot__x_x__in__e + _d4_wheel__steer_rot__y_x__in__e
+    _d5_wheel__b17__e = _d5_wheel__steer_rot__x_x__in__e + _d5_wheel__steer_rot__y_x__in__e
+    _d0_wheel__level__x_y__in__e = _d0_wheel__b17__e*math.sin(wheel__phi)*math.sin(wheel__theta)
+    _d1_wheel__level__x_y__in__e = _d1_wheel__b17__e*math.sin(wheel__phi)*math.sin(wheel__theta)
+    _d2_wheel__level__x_y__in__e = _d2_wheel__b17__e*math.sin(wheel__phi)*math.sin(wheel__theta)
+    _d3_wheel__level__x_y__in__e = _d3_wheel__b17__e*math.sin(wheel__phi)*math.sin(wheel__theta)
+    _d4_wheel__level__x_y__in__e = _d4_wheel__b17__e*math.sin(wheel__phi)*math.sin(wheel__theta)
+    _d5_wheel__level__x_y__in__e = _d5_wheel__b17__e*math.sin(wheel__phi)*math.sin(wheel__theta)
     _d0_wheel__steer_rot__x_y__in__e = _d0_wheel__tyre__t__e*math.sin(wheel__delta__x)
     _d1_wheel__steer_rot__x_y__in__e = _d1_wheel__tyre__t__e*math.sin(wheel__delta__x)
     _d2_wheel__steer_rot__x_y__in__e = _d2_wheel__tyre__t__e*math.sin(wheel__delta__x)
@@ -307,65 +288,84 @@ def jac_values(t, x, u, p):
     _d3_wheel__steer_rot__y_y__in__e = _d3_wheel__tyre__n__e*math.cos(wheel__delta__x)
     _d4_wheel__steer_rot__y_y__in__e = _d4_wheel__tyre__n__e*math.cos(wheel__delta__x)
     _d5_wheel__steer_rot__y_y__in__e = _d5_wheel__tyre__n__e*math.cos(wheel__delta__x) - wheel__tyre__n__e*math.sin(wheel__delta__x)
-    _d0_wheel__b14__e = _d0_wheel__steer_rot__x_y__in__e + _d0_wheel__steer_rot__y_y__in__e
-    _d1_wheel__b14__e = _d1_wheel__steer_rot__x_y__in__e + _d1_wheel__steer_rot__y_y__in__e
-    _d2_wheel__b14__e = _d2_wheel__steer_rot__x_y__in__e + _d2_wheel__steer_rot__y_y__in__e
-    _d3_wheel__b14__e = _d3_wheel__steer_rot__x_y__in__e + _d3_wheel__steer_rot__y_y__in__e
-    _d4_wheel__b14__e = _d4_wheel__steer_rot__x_y__in__e + _d4_wheel__steer_rot__y_y__in__e
-    _d5_wheel__b14__e = _d5_wheel__steer_rot__x_y__in__e + _d5_wheel__steer_rot__y_y__in__e
-    _d0_wheel__level__y_y__in__e = _d0_wheel__b14__e*math.cos(wheel__phi)
-    _d1_wheel__level__y_y__in__e = _d1_wheel__b14__e*math.cos(wheel__phi)
-    _d2_wheel__level__y_y__in__e = _d2_wheel__b14__e*math.cos(wheel__phi)
-    _d3_wheel__level__y_y__in__e = _d3_wheel__b14__e*math.cos(wheel__phi)
-    _d4_wheel__level__y_y__in__e = _d4_wheel__b14__e*math.cos(wheel__phi)
-    _d5_wheel__level__y_y__in__e = _d5_wheel__b14__e*math.cos(wheel__phi)
+    _d0_wheel__b18__e = _d0_wheel__steer_rot__x_y__in__e + _d0_wheel__steer_rot__y_y__in__e
+    _d1_wheel__b18__e = _d1_wheel__steer_rot__x_y__in__e + _d1_wheel__steer_rot__y_y__in__e
+    _d2_wheel__b18__e = _d2_wheel__steer_rot__x_y__in__e + _d2_wheel__steer_rot__y_y__in__e
+    _d3_wheel__b18__e = _d3_wheel__steer_rot__x_y__in__e + _d3_wheel__steer_rot__y_y__in__e
+    _d4_wheel__b18__e = _d4_wheel__steer_rot__x_y__in__e + _d4_wheel__steer_rot__y_y__in__e
+    _d5_wheel__b18__e = _d5_wheel__steer_rot__x_y__in__e + _d5_wheel__steer_rot__y_y__in__e
+    _d0_wheel__level__y_y__in__e = _d0_wheel__b18__e*math.cos(wheel__phi)
+    _d1_wheel__level__y_y__in__e = _d1_wheel__b18__e*math.cos(wheel__phi)
+    _d2_wheel__level__y_y__in__e = _d2_wheel__b18__e*math.cos(wheel__phi)
+    _d3_wheel__level__y_y__in__e = _d3_wheel__b18__e*math.cos(wheel__phi)
+    _d4_wheel__level__y_y__in__e = _d4_wheel__b18__e*math.cos(wheel__phi)
+    _d5_wheel__level__y_y__in__e = _d5_wheel__b18__e*math.cos(wheel__phi)
     _d0_wheel__level__z_y__in__e = _d0_wheel__tyre_d__e*math.cos(wheel__theta)*math.sin(wheel__phi)
     _d1_wheel__level__z_y__in__e = _d1_wheel__tyre_d__e*math.cos(wheel__theta)*math.sin(wheel__phi)
     _d2_wheel__level__z_y__in__e = _d2_wheel__tyre_d__e*math.cos(wheel__theta)*math.sin(wheel__phi)
     _d3_wheel__level__z_y__in__e = wheel__k_t*math.cos(wheel__theta)*math.sin(wheel__phi)
-    _d0_wheel__b8__y__e = _d0_wheel__level__x_y__in__e + _d0_wheel__level__y_y__in__e + _d0_wheel__level__z_y__in__e
-    _d1_wheel__b8__y__e = _d1_wheel__level__x_y__in__e + _d1_wheel__level__y_y__in__e + _d1_wheel__level__z_y__in__e
-    _d2_wheel__b8__y__e = _d2_wheel__level__x_y__in__e + _d2_wheel__level__y_y__in__e + _d2_wheel__level__z_y__in__e
-    _d3_wheel__b8__y__e = _d3_wheel__level__x_y__in__e + _d3_wheel__level__y_y__in__e + _d3_wheel__level__z_y__in__e
-    _d4_wheel__b8__y__e = _d4_wheel__level__x_y__in__e + _d4_wheel__level__y_y__in__e
-    _d5_wheel__b8__y__e = _d5_wheel__level__x_y__in__e + _d5_wheel__level__y_y__in__e
-    _d0_wheel__b1__y__e = -_d0_wheel__b8__y__e - _d1_wheel__ring_z__out__e
-    _d2_wheel__b1__y__e = _d2_wheel__ring_x__out__e - _d2_wheel__b8__y__e
-    _d0_wheel__level__x_z__in__e = _d0_wheel__b13__e*math.cos(wheel__phi)*math.sin(wheel__theta)
-    _d1_wheel__level__x_z__in__e = _d1_wheel__b13__e*math.cos(wheel__phi)*math.sin(wheel__theta)
-    _d2_wheel__level__x_z__in__e = _d2_wheel__b13__e*math.cos(wheel__phi)*math.sin(wheel__theta)
-    _d3_wheel__level__x_z__in__e = _d3_wheel__b13__e*math.cos(wheel__phi)*math.sin(wheel__theta)
-    _d4_wheel__level__x_z__in__e = _d4_wheel__b13__e*math.cos(wheel__phi)*math.sin(wheel__theta)
-    _d5_wheel__level__x_z__in__e = _d5_wheel__b13__e*math.cos(wheel__phi)*math.sin(wheel__theta)
-    _d0_wheel__level__y_z__in__e = -_d0_wheel__b14__e*math.sin(wheel__phi)
-    _d1_wheel__level__y_z__in__e = -_d1_wheel__b14__e*math.sin(wheel__phi)
-    _d2_wheel__level__y_z__in__e = -_d2_wheel__b14__e*math.sin(wheel__phi)
-    _d3_wheel__level__y_z__in__e = -_d3_wheel__b14__e*math.sin(wheel__phi)
-    _d4_wheel__level__y_z__in__e = -_d4_wheel__b14__e*math.sin(wheel__phi)
-    _d5_wheel__level__y_z__in__e = -_d5_wheel__b14__e*math.sin(wheel__phi)
+    _d0_wheel__b12__y__e = _d0_wheel__level__x_y__in__e + _d0_wheel__level__y_y__in__e + _d0_wheel__level__z_y__in__e
+    _d1_wheel__b12__y__e = _d1_wheel__level__x_y__in__e + _d1_wheel__level__y_y__in__e + _d1_wheel__level__z_y__in__e
+    _d2_wheel__b12__y__e = _d2_wheel__level__x_y__in__e + _d2_wheel__level__y_y__in__e + _d2_wheel__level__z_y__in__e
+    _d3_wheel__b12__y__e = _d3_wheel__level__x_y__in__e + _d3_wheel__level__y_y__in__e + _d3_wheel__level__z_y__in__e
+    _d4_wheel__b12__y__e = _d4_wheel__level__x_y__in__e + _d4_wheel__level__y_y__in__e
+    _d5_wheel__b12__y__e = _d5_wheel__level__x_y__in__e + _d5_wheel__level__y_y__in__e
+    _d0_wheel__level__x_x__in__e = _d0_wheel__b17__e*math.cos(wheel__theta)
+    _d1_wheel__level__x_x__in__e = _d1_wheel__b17__e*math.cos(wheel__theta)
+    _d2_wheel__level__x_x__in__e = _d2_wheel__b17__e*math.cos(wheel__theta)
+    _d3_wheel__level__x_x__in__e = _d3_wheel__b17__e*math.cos(wheel__theta)
+    _d4_wheel__level__x_x__in__e = _d4_wheel__b17__e*math.cos(wheel__theta)
+    _d5_wheel__level__x_x__in__e = _d5_wheel__b17__e*math.cos(wheel__theta)
+    _d0_wheel__level__z_x__in__e = -_d0_wheel__tyre_d__e*math.sin(wheel__theta)
+    _d1_wheel__level__z_x__in__e = -_d1_wheel__tyre_d__e*math.sin(wheel__theta)
+    _d2_wheel__level__z_x__in__e = -_d2_wheel__tyre_d__e*math.sin(wheel__theta)
+    _d3_wheel__level__z_x__in__e = -wheel__k_t*math.sin(wheel__theta)
+    _d0_wheel__b12__x__e = _d0_wheel__level__x_x__in__e + _d0_wheel__level__z_x__in__e
+    _d1_wheel__b12__x__e = _d1_wheel__level__x_x__in__e + _d1_wheel__level__z_x__in__e
+    _d2_wheel__b12__x__e = _d2_wheel__level__x_x__in__e + _d2_wheel__level__z_x__in__e
+    _d3_wheel__b12__x__e = _d3_wheel__level__x_x__in__e + _d3_wheel__level__z_x__in__e
+    _d2_wheel__ring_y__in__e = _d0_wheel__M__x__f*wheel__m_w*wheel__w_y
+    _d1_wheel__ring_z__out__e = _d0_wheel__M__x__f*wheel__m_w*wheel__w_z
+    _d1_wheel__b1__x__e = _d1_wheel__ring_z__out__e - _d1_wheel__b12__x__e
+    _d2_wheel__b1__x__e = -_d2_wheel__b12__x__e - _d2_wheel__ring_y__in__e
+    _d2_wheel__ring_x__out__e = _d0_wheel__M__x__f*wheel__m_w*wheel__w_x
+    _d0_wheel__b1__y__e = -_d0_wheel__b12__y__e - _d1_wheel__ring_z__out__e
+    _d2_wheel__b1__y__e = _d2_wheel__ring_x__out__e - _d2_wheel__b12__y__e
+    _d0_wheel__level__x_z__in__e = _d0_wheel__b17__e*math.cos(wheel__phi)*math.sin(wheel__theta)
+    _d1_wheel__level__x_z__in__e = _d1_wheel__b17__e*math.cos(wheel__phi)*math.sin(wheel__theta)
+    _d2_wheel__level__x_z__in__e = _d2_wheel__b17__e*math.cos(wheel__phi)*math.sin(wheel__theta)
+    _d3_wheel__level__x_z__in__e = _d3_wheel__b17__e*math.cos(wheel__phi)*math.sin(wheel__theta)
+    _d4_wheel__level__x_z__in__e = _d4_wheel__b17__e*math.cos(wheel__phi)*math.sin(wheel__theta)
+    _d5_wheel__level__x_z__in__e = _d5_wheel__b17__e*math.cos(wheel__phi)*math.sin(wheel__theta)
+    _d0_wheel__level__y_z__in__e = -_d0_wheel__b18__e*math.sin(wheel__phi)
+    _d1_wheel__level__y_z__in__e = -_d1_wheel__b18__e*math.sin(wheel__phi)
+    _d2_wheel__level__y_z__in__e = -_d2_wheel__b18__e*math.sin(wheel__phi)
+    _d3_wheel__level__y_z__in__e = -_d3_wheel__b18__e*math.sin(wheel__phi)
+    _d4_wheel__level__y_z__in__e = -_d4_wheel__b18__e*math.sin(wheel__phi)
+    _d5_wheel__level__y_z__in__e = -_d5_wheel__b18__e*math.sin(wheel__phi)
     _d0_wheel__level__z_z__in__e = _d0_wheel__tyre_d__e*math.cos(wheel__phi)*math.cos(wheel__theta)
     _d1_wheel__level__z_z__in__e = _d1_wheel__tyre_d__e*math.cos(wheel__phi)*math.cos(wheel__theta)
     _d2_wheel__level__z_z__in__e = _d2_wheel__tyre_d__e*math.cos(wheel__phi)*math.cos(wheel__theta)
     _d3_wheel__level__z_z__in__e = wheel__k_t*math.cos(wheel__phi)*math.cos(wheel__theta)
-    _d0_wheel__b8__z__e = _d0_wheel__level__x_z__in__e + _d0_wheel__level__y_z__in__e + _d0_wheel__level__z_z__in__e
-    _d1_wheel__b8__z__e = _d1_wheel__level__x_z__in__e + _d1_wheel__level__y_z__in__e + _d1_wheel__level__z_z__in__e
-    _d2_wheel__b8__z__e = _d2_wheel__level__x_z__in__e + _d2_wheel__level__y_z__in__e + _d2_wheel__level__z_z__in__e
-    _d3_wheel__b8__z__e = _d3_wheel__level__x_z__in__e + _d3_wheel__level__y_z__in__e + _d3_wheel__level__z_z__in__e
-    _d4_wheel__b8__z__e = _d4_wheel__level__x_z__in__e + _d4_wheel__level__y_z__in__e
-    _d5_wheel__b8__z__e = _d5_wheel__level__x_z__in__e + _d5_wheel__level__y_z__in__e
-    _d0_wheel__b1__z__e = _d2_wheel__ring_y__in__e - _d0_wheel__b8__z__e
-    _d1_wheel__b1__z__e = -_d1_wheel__b8__z__e - _d2_wheel__ring_x__out__e
-    _d0_wheel__tyre__w__e = -_d0_wheel__F_z*wheel__mu*wheel__r_w*(wheel__b15__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s - _d0_wheel__mu*wheel__F_z*wheel__r_w*(wheel__b15__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s - _d0_wheel__steer_rot__x_x__out__f*wheel__F_z*wheel__mu*wheel__r_w/wheel__v_s + _d0_wheel__v_s*wheel__F_z*wheel__mu*wheel__r_w*(wheel__b15__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s**2
-    _d1_wheel__tyre__w__e = -_d1_wheel__F_z*wheel__mu*wheel__r_w*(wheel__b15__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s - _d1_wheel__b15__x__f*wheel__F_z*wheel__mu*wheel__r_w/wheel__v_s - _d1_wheel__mu*wheel__F_z*wheel__r_w*(wheel__b15__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s + _d1_wheel__v_s*wheel__F_z*wheel__mu*wheel__r_w*(wheel__b15__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s**2
-    _d2_wheel__tyre__w__e = -_d2_wheel__F_z*wheel__mu*wheel__r_w*(wheel__b15__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s - _d2_wheel__b15__x__f*wheel__F_z*wheel__mu*wheel__r_w/wheel__v_s - _d2_wheel__mu*wheel__F_z*wheel__r_w*(wheel__b15__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s + _d2_wheel__v_s*wheel__F_z*wheel__mu*wheel__r_w*(wheel__b15__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s**2
-    _d3_wheel__tyre__w__e = -_d3_wheel__F_z*wheel__mu*wheel__r_w*(wheel__b15__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s
-    _d4_wheel__tyre__w__e = _d4_wheel__spin__f*wheel__F_z*wheel__mu*wheel__r_w**2/wheel__v_s - _d4_wheel__mu*wheel__F_z*wheel__r_w*(wheel__b15__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s + _d4_wheel__v_s*wheel__F_z*wheel__mu*wheel__r_w*(wheel__b15__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s**2
-    _d5_wheel__tyre__w__e = -_d5_wheel__b15__x__f*wheel__F_z*wheel__mu*wheel__r_w/wheel__v_s - _d5_wheel__mu*wheel__F_z*wheel__r_w*(wheel__b15__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s + _d5_wheel__v_s*wheel__F_z*wheel__mu*wheel__r_w*(wheel__b15__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s**2
+    _d0_wheel__b12__z__e = _d0_wheel__level__x_z__in__e + _d0_wheel__level__y_z__in__e + _d0_wheel__level__z_z__in__e
+    _d1_wheel__b12__z__e = _d1_wheel__level__x_z__in__e + _d1_wheel__level__y_z__in__e + _d1_wheel__level__z_z__in__e
+    _d2_wheel__b12__z__e = _d2_wheel__level__x_z__in__e + _d2_wheel__level__y_z__in__e + _d2_wheel__level__z_z__in__e
+    _d3_wheel__b12__z__e = _d3_wheel__level__x_z__in__e + _d3_wheel__level__y_z__in__e + _d3_wheel__level__z_z__in__e
+    _d4_wheel__b12__z__e = _d4_wheel__level__x_z__in__e + _d4_wheel__level__y_z__in__e
+    _d5_wheel__b12__z__e = _d5_wheel__level__x_z__in__e + _d5_wheel__level__y_z__in__e
+    _d0_wheel__b1__z__e = _d2_wheel__ring_y__in__e - _d0_wheel__b12__z__e
+    _d1_wheel__b1__z__e = -_d1_wheel__b12__z__e - _d2_wheel__ring_x__out__e
+    _d0_wheel__tyre__w__e = -_d0_wheel__F_z*wheel__mu*wheel__r_w*(wheel__b19__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s - _d0_wheel__mu*wheel__F_z*wheel__r_w*(wheel__b19__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s - _d0_wheel__steer_rot__x_x__out__f*wheel__F_z*wheel__mu*wheel__r_w/wheel__v_s + _d0_wheel__v_s*wheel__F_z*wheel__mu*wheel__r_w*(wheel__b19__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s**2
+    _d1_wheel__tyre__w__e = -_d1_wheel__F_z*wheel__mu*wheel__r_w*(wheel__b19__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s - _d1_wheel__b19__x__f*wheel__F_z*wheel__mu*wheel__r_w/wheel__v_s - _d1_wheel__mu*wheel__F_z*wheel__r_w*(wheel__b19__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s + _d1_wheel__v_s*wheel__F_z*wheel__mu*wheel__r_w*(wheel__b19__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s**2
+    _d2_wheel__tyre__w__e = -_d2_wheel__F_z*wheel__mu*wheel__r_w*(wheel__b19__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s - _d2_wheel__b19__x__f*wheel__F_z*wheel__mu*wheel__r_w/wheel__v_s - _d2_wheel__mu*wheel__F_z*wheel__r_w*(wheel__b19__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s + _d2_wheel__v_s*wheel__F_z*wheel__mu*wheel__r_w*(wheel__b19__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s**2
+    _d3_wheel__tyre__w__e = -_d3_wheel__F_z*wheel__mu*wheel__r_w*(wheel__b19__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s
+    _d4_wheel__tyre__w__e = _d4_wheel__spin__f*wheel__F_z*wheel__mu*wheel__r_w**2/wheel__v_s - _d4_wheel__mu*wheel__F_z*wheel__r_w*(wheel__b19__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s + _d4_wheel__v_s*wheel__F_z*wheel__mu*wheel__r_w*(wheel__b19__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s**2
+    _d5_wheel__tyre__w__e = -_d5_wheel__b19__x__f*wheel__F_z*wheel__mu*wheel__r_w/wheel__v_s - _d5_wheel__mu*wheel__F_z*wheel__r_w*(wheel__b19__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s + _d5_wheel__v_s*wheel__F_z*wheel__mu*wheel__r_w*(wheel__b19__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s**2
     _v = [
-        -_d0_wheel__b8__x__e, _d0_wheel__b1__y__e, _d0_wheel__b1__z__e, _d0_wheel__level__z_x__out__f, -_d0_wheel__tyre__w__e, _d1_wheel__b1__x__e, -_d1_wheel__b8__y__e, _d1_wheel__b1__z__e,
-        _d1_wheel__level__z_y__out__f, -_d1_wheel__tyre__w__e, _d2_wheel__b1__x__e, _d2_wheel__b1__y__e, -_d2_wheel__b8__z__e, _d2_wheel__level__z_z__out__f, -_d2_wheel__tyre__w__e, -_d3_wheel__b8__x__e,
-        -_d3_wheel__b8__y__e, -_d3_wheel__b8__z__e, -_d3_wheel__tyre__w__e, -_d4_wheel__level__x_x__in__e, -_d4_wheel__b8__y__e, -_d4_wheel__b8__z__e, -_d4_wheel__tyre__w__e, -_d5_wheel__level__x_x__in__e,
-        -_d5_wheel__b8__y__e, -_d5_wheel__b8__z__e, -_d5_wheel__tyre__w__e,
+        -_d0_wheel__b12__x__e, _d0_wheel__b1__y__e, _d0_wheel__b1__z__e, _d0_wheel__level__z_x__out__f, -_d0_wheel__tyre__w__e, _d1_wheel__b1__x__e, -_d1_wheel__b12__y__e, _d1_wheel__b1__z__e,
+        _d1_wheel__level__z_y__out__f, -_d1_wheel__tyre__w__e, _d2_wheel__b1__x__e, _d2_wheel__b1__y__e, -_d2_wheel__b12__z__e, _d2_wheel__level__z_z__out__f, -_d2_wheel__tyre__w__e, -_d3_wheel__b12__x__e,
+        -_d3_wheel__b12__y__e, -_d3_wheel__b12__z__e, -_d3_wheel__tyre__w__e, -_d4_wheel__level__x_x__in__e, -_d4_wheel__b12__y__e, -_d4_wheel__b12__z__e, -_d4_wheel__tyre__w__e, -_d5_wheel__level__x_x__in__e,
+        -_d5_wheel__b12__y__e, -_d5_wheel__b12__z__e, -_d5_wheel__tyre__w__e,
     ]
     return numpy.array(_v, dtype=float)
 
@@ -377,7 +377,7 @@ def jac(t, x, u, p):
     return _J
 
 
-SIGNALS = ('load.x.e', 'b1.x.e', 'wheel.M.x.f', 'wheel.b1.x.f', 'b1.x.f', 'load.x.f', 'load.y.e', 'b1.y.e', 'wheel.M.y.f', 'wheel.b1.y.f', 'b1.y.f', 'load.y.f', 'load.z.e', 'b1.z.e', 'wheel.M.z.f', 'wheel.b1.z.f', 'b1.z.f', 'load.z.f', 'drive.e', 'b2.e', 'wheel.spin.f', 'wheel.b19.f', 'b2.f', 'drive.f', 'hold.f', 'b3.f', 'wheel.b20.f', 'wheel.king.f', 'wheel.king.e', 'wheel.b20.e', 'wheel.b8.x.f', 'wheel.level.x_x.b_in.f', 'wheel.level.x_x.in.f', 'wheel.level.x_x.out.f', 'wheel.level.x_x.b_out.f', 'wheel.b8.y.f', 'wheel.level.x_y.b_in.f', 'wheel.level.x_y.in.f', 'wheel.level.x_y.out.f', 'wheel.level.x_y.b_out.f', 'wheel.b8.z.f', 'wheel.level.x_z.b_in.f', 'wheel.level.x_z.in.f', 'wheel.level.x_z.out.f', 'wheel.level.x_z.b_out.f', 'wheel.b9.x.f', 'wheel.b13.f', 'wheel.steer_rot.y_x.b_in.f', 'wheel.steer_rot.y_x.in.f', 'wheel.delta', 'wheel.steer_rot.y_x.out.f', 'wheel.steer_rot.y_x.b_out.f', 'wheel.level.y_y.b_in.f', 'wheel.level.y_y.in.f', 'wheel.level.y_y.out.f', 'wheel.level.y_y.b_out.f', 'wheel.level.y_z.b_in.f', 'wheel.level.y_z.in.f', 'wheel.level.y_z.out.f', 'wheel.level.y_z.b_out.f', 'wheel.b9.y.f', 'wheel.b14.f', 'wheel.steer_rot.y_y.b_in.f', 'wheel.steer_rot.y_y.in.f', 'wheel.steer_rot.y_y.out.f', 'wheel.steer_rot.y_y.b_out.f', 'wheel.b15.y.f', 'wheel.b17.f', 'wheel.tyre.n.f', 'wheel.tyre_k.e', 'wheel.level.z_x.b_in.f', 'wheel.level.z_x.in.f', 'wheel.level.z_x.out.f', 'wheel.level.z_x.b_out.f', 'wheel.level.z_y.b_in.f', 'wheel.level.z_y.in.f', 'wheel.level.z_y.out.f', 'wheel.level.z_y.b_out.f', 'wheel.level.z_z.b_in.f', 'wheel.level.z_z.in.f', 'wheel.level.z_z.out.f', 'wheel.level.z_z.b_out.f', 'wheel.b9.z.f', 'wheel.b12.f', 'wheel.tyre_d.f', 'wheel.tyre_d.e', 'wheel.F_z', 'wheel.steer_rot.x_x.b_in.f', 'wheel.steer_rot.x_x.in.f', 'wheel.steer_rot.x_x.out.f', 'wheel.steer_rot.x_x.b_out.f', 'wheel.steer_rot.x_y.b_in.f', 'wheel.steer_rot.x_y.in.f', 'wheel.steer_rot.x_y.out.f', 'wheel.steer_rot.x_y.b_out.f', 'wheel.b15.x.f', 'wheel.b16.f', 'wheel.tyre.t.f', 'wheel.v_s', 'wheel.v_ref', 'wheel.mu', 'wheel.tyre.n.e', 'wheel.F_y', 'wheel.align.e', 'wheel.b21.e', 'b3.e', 'hold.e', 'wheel.b4.f', 'wheel.b7.f', 'wheel.b5.f', 'wheel.ring_y.out.f', 'wheel.ring_y.in.e', 'wheel.b4.e', 'wheel.b6.f', 'wheel.ring_z.in.f', 'wheel.ring_z.out.e', 'wheel.b7.e', 'wheel.b18.f', 'wheel.tyre.w.f', 'wheel.tyre.t.e', 'wheel.b16.e', 'wheel.b15.x.e', 'wheel.steer_rot.x_x.b_out.e', 'wheel.steer_rot.x_x.out.e', 'wheel.steer_rot.x_x.in.e', 'wheel.steer_rot.x_x.b_in.e', 'wheel.b17.e', 'wheel.b15.y.e', 'wheel.steer_rot.y_x.b_out.e', 'wheel.steer_rot.y_x.out.e', 'wheel.steer_rot.y_x.in.e', 'wheel.steer_rot.y_x.b_in.e', 'wheel.b13.e', 'wheel.b9.x.e', 'wheel.level.x_x.b_out.e', 'wheel.level.x_x.out.e', 'wheel.level.x_x.in.e', 'wheel.level.x_x.b_in.e', 'wheel.weight.e', 'wheel.b10.e', 'wheel.b11.e', 'wheel.b12.e', 'wheel.b9.z.e', 'wheel.level.z_x.b_out.e', 'wheel.level.z_x.out.e', 'wheel.level.z_x.in.e', 'wheel.level.z_x.b_in.e', 'wheel.b8.x.e', 'wheel.b1.x.e', 'wheel.b3.f', 'wheel.b2.f', 'wheel.ring_x.in.f', 'wheel.ring_x.out.e', 'wheel.b3.e', 'wheel.ring_z.out.f', 'wheel.ring_z.in.e', 'wheel.b6.e', 'wheel.level.x_y.b_out.e', 'wheel.level.x_y.out.e', 'wheel.level.x_y.in.e', 'wheel.level.x_y.b_in.e', 'wheel.steer_rot.x_y.b_out.e', 'wheel.steer_rot.x_y.out.e', 'wheel.steer_rot.x_y.in.e', 'wheel.steer_rot.x_y.b_in.e', 'wheel.steer_rot.y_y.b_out.e', 'wheel.steer_rot.y_y.out.e', 'wheel.steer_rot.y_y.in.e', 'wheel.steer_rot.y_y.b_in.e', 'wheel.b14.e', 'wheel.b9.y.e', 'wheel.level.y_y.b_out.e', 'wheel.level.y_y.out.e', 'wheel.level.y_y.in.e', 'wheel.level.y_y.b_in.e', 'wheel.level.z_y.b_out.e', 'wheel.level.z_y.out.e', 'wheel.level.z_y.in.e', 'wheel.level.z_y.b_in.e', 'wheel.b8.y.e', 'wheel.b1.y.e', 'wheel.ring_x.out.f', 'wheel.ring_x.in.e', 'wheel.b2.e', 'wheel.ring_y.in.f', 'wheel.ring_y.out.e', 'wheel.b5.e', 'wheel.level.x_z.b_out.e', 'wheel.level.x_z.out.e', 'wheel.level.x_z.in.e', 'wheel.level.x_z.b_in.e', 'wheel.level.y_z.b_out.e', 'wheel.level.y_z.out.e', 'wheel.level.y_z.in.e', 'wheel.level.y_z.b_in.e', 'wheel.level.z_z.b_out.e', 'wheel.level.z_z.out.e', 'wheel.level.z_z.in.e', 'wheel.level.z_z.b_in.e', 'wheel.b8.z.e', 'wheel.b1.z.e', 'wheel.M.x.e', 'wheel.M.y.e', 'wheel.M.z.e', 'wheel.b10.f', 'wheel.b11.f', 'wheel.weight.f', 'wheel.tyre_k.f', 'wheel.tyre.w.e', 'wheel.b18.e', 'wheel.b19.e', 'wheel.spin.e', 'wheel.b21.f', 'wheel.align.f', 'wheel.slip_x', 'wheel.alpha', 'wheel.F_x', 'wheel.omega')
+SIGNALS = ('load.x.e', 'b1.x.e', 'wheel.M.x.f', 'wheel.b1.x.f', 'b1.x.f', 'load.x.f', 'load.y.e', 'b1.y.e', 'wheel.M.y.f', 'wheel.b1.y.f', 'b1.y.f', 'load.y.f', 'load.z.e', 'b1.z.e', 'wheel.M.z.f', 'wheel.b1.z.f', 'b1.z.f', 'load.z.f', 'drive.e', 'b2.e', 'wheel.spin.f', 'wheel.b23.f', 'b2.f', 'drive.f', 'hold.f', 'b3.f', 'wheel.b24.f', 'wheel.king.f', 'wheel.king.e', 'wheel.b24.e', 'wheel.b8.x.f', 'carrier.y.f', 'b4.y.f', 'wheel.b9.y.f', 'wheel.contact_arm.x_y.b_in.f', 'wheel.contact_arm.x_y.in.f', 'wheel.contact_arm.x_y.out.f', 'wheel.contact_arm.x_y.b_out.f', 'wheel.b10.f', 'wheel.b12.x.f', 'wheel.level.x_x.b_in.f', 'wheel.level.x_x.in.f', 'wheel.level.x_x.out.f', 'wheel.level.x_x.b_out.f', 'wheel.b8.y.f', 'carrier.x.f', 'b4.x.f', 'wheel.b9.x.f', 'wheel.contact_arm.y_x.b_in.f', 'wheel.contact_arm.y_x.in.f', 'wheel.contact_arm.y_x.out.f', 'wheel.contact_arm.y_x.b_out.f', 'wheel.b11.f', 'wheel.b12.y.f', 'wheel.level.x_y.b_in.f', 'wheel.level.x_y.in.f', 'wheel.level.x_y.out.f', 'wheel.level.x_y.b_out.f', 'wheel.b8.z.f', 'wheel.b12.z.f', 'wheel.level.x_z.b_in.f', 'wheel.level.x_z.in.f', 'wheel.level.x_z.out.f', 'wheel.level.x_z.b_out.f', 'wheel.b13.x.f', 'wheel.b17.f', 'wheel.steer_rot.y_x.b_in.f', 'wheel.steer_rot.y_x.in.f', 'wheel.delta', 'wheel.steer_rot.y_x.out.f', 'wheel.steer_rot.y_x.b_out.f', 'wheel.level.y_y.b_in.f', 'wheel.level.y_y.in.f', 'wheel.level.y_y.out.f', 'wheel.level.y_y.b_out.f', 'wheel.level.y_z.b_in.f', 'wheel.level.y_z.in.f', 'wheel.level.y_z.out.f', 'wheel.level.y_z.b_out.f', 'wheel.b13.y.f', 'wheel.b18.f', 'wheel.steer_rot.y_y.b_in.f', 'wheel.steer_rot.y_y.in.f', 'wheel.steer_rot.y_y.out.f', 'wheel.steer_rot.y_y.b_out.f', 'wheel.b19.y.f', 'wheel.b21.f', 'wheel.tyre.n.f', 'wheel.tyre_k.e', 'wheel.level.z_x.b_in.f', 'wheel.level.z_x.in.f', 'wheel.level.z_x.out.f', 'wheel.level.z_x.b_out.f', 'wheel.level.z_y.b_in.f', 'wheel.level.z_y.in.f', 'wheel.level.z_y.out.f', 'wheel.level.z_y.b_out.f', 'wheel.level.z_z.b_in.f', 'wheel.level.z_z.in.f', 'wheel.level.z_z.out.f', 'wheel.level.z_z.b_out.f', 'wheel.b13.z.f', 'wheel.b16.f', 'wheel.tyre_d.f', 'wheel.tyre_d.e', 'wheel.F_z', 'wheel.steer_rot.x_x.b_in.f', 'wheel.steer_rot.x_x.in.f', 'wheel.steer_rot.x_x.out.f', 'wheel.steer_rot.x_x.b_out.f', 'wheel.steer_rot.x_y.b_in.f', 'wheel.steer_rot.x_y.in.f', 'wheel.steer_rot.x_y.out.f', 'wheel.steer_rot.x_y.b_out.f', 'wheel.b19.x.f', 'wheel.b20.f', 'wheel.tyre.t.f', 'wheel.v_s', 'wheel.v_ref', 'wheel.mu', 'wheel.tyre.n.e', 'wheel.F_y', 'wheel.align.e', 'wheel.b25.e', 'b3.e', 'hold.e', 'wheel.b22.f', 'wheel.tyre.w.f', 'wheel.tyre.t.e', 'wheel.b20.e', 'wheel.b19.x.e', 'wheel.steer_rot.x_x.b_out.e', 'wheel.steer_rot.x_x.out.e', 'wheel.steer_rot.x_x.in.e', 'wheel.steer_rot.x_x.b_in.e', 'wheel.b21.e', 'wheel.b19.y.e', 'wheel.steer_rot.y_x.b_out.e', 'wheel.steer_rot.y_x.out.e', 'wheel.steer_rot.y_x.in.e', 'wheel.steer_rot.y_x.b_in.e', 'wheel.b17.e', 'wheel.b13.x.e', 'wheel.level.x_y.b_out.e', 'wheel.level.x_y.out.e', 'wheel.level.x_y.in.e', 'wheel.level.x_y.b_in.e', 'wheel.steer_rot.x_y.b_out.e', 'wheel.steer_rot.x_y.out.e', 'wheel.steer_rot.x_y.in.e', 'wheel.steer_rot.x_y.b_in.e', 'wheel.steer_rot.y_y.b_out.e', 'wheel.steer_rot.y_y.out.e', 'wheel.steer_rot.y_y.in.e', 'wheel.steer_rot.y_y.b_in.e', 'wheel.b18.e', 'wheel.b13.y.e', 'wheel.level.y_y.b_out.e', 'wheel.level.y_y.out.e', 'wheel.level.y_y.in.e', 'wheel.level.y_y.b_in.e', 'wheel.weight.e', 'wheel.b14.e', 'wheel.b15.e', 'wheel.b16.e', 'wheel.b13.z.e', 'wheel.level.z_y.b_out.e', 'wheel.level.z_y.out.e', 'wheel.level.z_y.in.e', 'wheel.level.z_y.b_in.e', 'wheel.b12.y.e', 'wheel.b11.e', 'wheel.contact_arm.y_x.b_out.e', 'wheel.contact_arm.y_x.out.e', 'wheel.contact_arm.y_x.in.e', 'wheel.contact_arm.y_x.b_in.e', 'wheel.b9.x.e', 'b4.x.e', 'carrier.x.e', 'wheel.level.x_x.b_out.e', 'wheel.level.x_x.out.e', 'wheel.level.x_x.in.e', 'wheel.level.x_x.b_in.e', 'wheel.level.z_x.b_out.e', 'wheel.level.z_x.out.e', 'wheel.level.z_x.in.e', 'wheel.level.z_x.b_in.e', 'wheel.b12.x.e', 'wheel.b10.e', 'wheel.contact_arm.x_y.b_out.e', 'wheel.contact_arm.x_y.out.e', 'wheel.contact_arm.x_y.in.e', 'wheel.contact_arm.x_y.b_in.e', 'wheel.b9.y.e', 'b4.y.e', 'carrier.y.e', 'wheel.b4.f', 'wheel.b7.f', 'wheel.b5.f', 'wheel.ring_y.out.f', 'wheel.ring_y.in.e', 'wheel.b4.e', 'wheel.b6.f', 'wheel.ring_z.in.f', 'wheel.ring_z.out.e', 'wheel.b7.e', 'wheel.b8.x.e', 'wheel.b1.x.e', 'wheel.b3.f', 'wheel.b2.f', 'wheel.ring_x.in.f', 'wheel.ring_x.out.e', 'wheel.b3.e', 'wheel.ring_z.out.f', 'wheel.ring_z.in.e', 'wheel.b6.e', 'wheel.b8.y.e', 'wheel.b1.y.e', 'wheel.ring_x.out.f', 'wheel.ring_x.in.e', 'wheel.b2.e', 'wheel.ring_y.in.f', 'wheel.ring_y.out.e', 'wheel.b5.e', 'wheel.level.x_z.b_out.e', 'wheel.level.x_z.out.e', 'wheel.level.x_z.in.e', 'wheel.level.x_z.b_in.e', 'wheel.level.y_z.b_out.e', 'wheel.level.y_z.out.e', 'wheel.level.y_z.in.e', 'wheel.level.y_z.b_in.e', 'wheel.level.z_z.b_out.e', 'wheel.level.z_z.out.e', 'wheel.level.z_z.in.e', 'wheel.level.z_z.b_in.e', 'wheel.b12.z.e', 'wheel.b8.z.e', 'wheel.b1.z.e', 'wheel.M.x.e', 'wheel.M.y.e', 'wheel.M.z.e', 'wheel.b14.f', 'wheel.b15.f', 'wheel.weight.f', 'wheel.tyre_k.f', 'wheel.tyre.w.e', 'wheel.b22.e', 'wheel.b23.e', 'wheel.spin.e', 'wheel.b25.f', 'wheel.align.f', 'wheel.slip_x', 'wheel.alpha', 'wheel.F_x', 'wheel.omega')
 
 
 def signals(t, _X, _U, p):
@@ -396,96 +396,102 @@ def signals(t, _X, _U, p):
     wheel__level__x_x__out__f = wheel__M__x__f*numpy.cos(wheel__theta)
     wheel__level__x_y__out__f = wheel__M__y__f*numpy.sin(wheel__phi)*numpy.sin(wheel__theta)
     wheel__level__x_z__out__f = wheel__M__z__f*numpy.cos(wheel__phi)*numpy.sin(wheel__theta)
-    wheel__b9__x__f = wheel__level__x_x__out__f + wheel__level__x_y__out__f + wheel__level__x_z__out__f
-    wheel__steer_rot__y_x__out__f = -wheel__b9__x__f*numpy.sin(wheel__delta__x)
+    wheel__b13__x__f = wheel__level__x_x__out__f + wheel__level__x_y__out__f + wheel__level__x_z__out__f
+    wheel__steer_rot__y_x__out__f = -wheel__b13__x__f*numpy.sin(wheel__delta__x)
     wheel__level__y_y__out__f = wheel__M__y__f*numpy.cos(wheel__phi)
     wheel__level__y_z__out__f = -wheel__M__z__f*numpy.sin(wheel__phi)
-    wheel__b9__y__f = wheel__level__y_y__out__f + wheel__level__y_z__out__f
-    wheel__steer_rot__y_y__out__f = wheel__b9__y__f*numpy.cos(wheel__delta__x)
-    wheel__b15__y__f = wheel__steer_rot__y_x__out__f + wheel__steer_rot__y_y__out__f
+    wheel__b13__y__f = wheel__level__y_y__out__f + wheel__level__y_z__out__f
+    wheel__steer_rot__y_y__out__f = wheel__b13__y__f*numpy.cos(wheel__delta__x)
+    wheel__b19__y__f = wheel__steer_rot__y_x__out__f + wheel__steer_rot__y_y__out__f
     wheel__tyre_k__e = wheel__k_t*wheel__tyre_k__q
     wheel__level__z_x__out__f = -wheel__M__x__f*numpy.sin(wheel__theta)
     wheel__level__z_y__out__f = wheel__M__y__f*numpy.cos(wheel__theta)*numpy.sin(wheel__phi)
     wheel__level__z_z__out__f = wheel__M__z__f*numpy.cos(wheel__phi)*numpy.cos(wheel__theta)
-    wheel__b9__z__f = wheel__level__z_x__out__f + wheel__level__z_y__out__f + wheel__level__z_z__out__f
-    wheel__tyre_d__e = wheel__b9__z__f*wheel__d_t
+    wheel__b13__z__f = wheel__level__z_x__out__f + wheel__level__z_y__out__f + wheel__level__z_z__out__f
+    wheel__tyre_d__e = wheel__b13__z__f*wheel__d_t
     wheel__F_z = functools.reduce(numpy.maximum, [0, -wheel__tyre_d__e - wheel__tyre_k__e])
-    wheel__steer_rot__x_x__out__f = wheel__b9__x__f*numpy.cos(wheel__delta__x)
-    wheel__steer_rot__x_y__out__f = wheel__b9__y__f*numpy.sin(wheel__delta__x)
-    wheel__b15__x__f = wheel__steer_rot__x_x__out__f + wheel__steer_rot__x_y__out__f
-    wheel__v_s = numpy.sqrt(wheel__b15__y__f**2 + wheel__vs_eps**2 + (wheel__b15__x__f - wheel__r_w*wheel__spin__f)**2)
-    wheel__v_ref = functools.reduce(numpy.maximum, [wheel__b15__x__f, wheel__v_eps])
+    wheel__steer_rot__x_x__out__f = wheel__b13__x__f*numpy.cos(wheel__delta__x)
+    wheel__steer_rot__x_y__out__f = wheel__b13__y__f*numpy.sin(wheel__delta__x)
+    wheel__b19__x__f = wheel__steer_rot__x_x__out__f + wheel__steer_rot__x_y__out__f
+    wheel__v_s = numpy.sqrt(wheel__b19__y__f**2 + wheel__vs_eps**2 + (wheel__b19__x__f - wheel__r_w*wheel__spin__f)**2)
+    wheel__v_ref = functools.reduce(numpy.maximum, [wheel__b19__x__f, wheel__v_eps])
     wheel__mu = wheel__D*numpy.sin(wheel__C*numpy.arctan(-wheel__E*(-numpy.arctan(wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref))
-    wheel__tyre__n__e = wheel__F_z*wheel__b15__y__f*wheel__mu/wheel__v_s
+    wheel__tyre__n__e = wheel__F_z*wheel__b19__y__f*wheel__mu/wheel__v_s
     wheel__align__e = wheel__t_p*wheel__tyre__n__e
-    wheel__ring_y__in__e = wheel__M__z__f*wheel__m_w*wheel__w_y
-    wheel__ring_z__out__e = wheel__M__y__f*wheel__m_w*wheel__w_z
-    wheel__tyre__t__e = wheel__F_z*wheel__mu*(wheel__b15__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s
+    wheel__tyre__t__e = wheel__F_z*wheel__mu*(wheel__b19__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s
     wheel__steer_rot__x_x__in__e = wheel__tyre__t__e*numpy.cos(wheel__delta__x)
     wheel__steer_rot__y_x__in__e = -wheel__tyre__n__e*numpy.sin(wheel__delta__x)
-    wheel__b13__e = wheel__steer_rot__x_x__in__e + wheel__steer_rot__y_x__in__e
-    wheel__level__x_x__in__e = wheel__b13__e*numpy.cos(wheel__theta)
-    wheel__weight__e = -wheel__g*wheel__m_w
-    wheel__b9__z__e = wheel__tyre_d__e + wheel__tyre_k__e - wheel__weight__e
-    wheel__level__z_x__in__e = -wheel__b9__z__e*numpy.sin(wheel__theta)
-    wheel__b8__x__e = wheel__level__x_x__in__e + wheel__level__z_x__in__e
-    wheel__b1__x__e = wheel__ring_z__out__e - wheel__b8__x__e - wheel__ring_y__in__e
-    wheel__ring_x__out__e = wheel__M__z__f*wheel__m_w*wheel__w_x
-    wheel__ring_z__in__e = wheel__M__x__f*wheel__m_w*wheel__w_z
-    wheel__level__x_y__in__e = wheel__b13__e*numpy.sin(wheel__phi)*numpy.sin(wheel__theta)
+    wheel__b17__e = wheel__steer_rot__x_x__in__e + wheel__steer_rot__y_x__in__e
+    wheel__level__x_y__in__e = wheel__b17__e*numpy.sin(wheel__phi)*numpy.sin(wheel__theta)
     wheel__steer_rot__x_y__in__e = wheel__tyre__t__e*numpy.sin(wheel__delta__x)
     wheel__steer_rot__y_y__in__e = wheel__tyre__n__e*numpy.cos(wheel__delta__x)
-    wheel__b14__e = wheel__steer_rot__x_y__in__e + wheel__steer_rot__y_y__in__e
-    wheel__level__y_y__in__e = wheel__b14__e*numpy.cos(wheel__phi)
-    wheel__level__z_y__in__e = wheel__b9__z__e*numpy.cos(wheel__theta)*numpy.sin(wheel__phi)
-    wheel__b8__y__e = wheel__level__x_y__in__e + wheel__level__y_y__in__e + wheel__level__z_y__in__e
-    wheel__b1__y__e = wheel__ring_x__out__e - wheel__b8__y__e - wheel__ring_z__in__e
+    wheel__b18__e = wheel__steer_rot__x_y__in__e + wheel__steer_rot__y_y__in__e
+    wheel__level__y_y__in__e = wheel__b18__e*numpy.cos(wheel__phi)
+    wheel__weight__e = -wheel__g*wheel__m_w
+    wheel__b13__z__e = wheel__tyre_d__e + wheel__tyre_k__e - wheel__weight__e
+    wheel__level__z_y__in__e = wheel__b13__z__e*numpy.cos(wheel__theta)*numpy.sin(wheel__phi)
+    wheel__b12__y__e = wheel__level__x_y__in__e + wheel__level__y_y__in__e + wheel__level__z_y__in__e
+    wheel__contact_arm__y_x__in__e = wheel__b12__y__e*wheel__r_w
+    wheel__level__x_x__in__e = wheel__b17__e*numpy.cos(wheel__theta)
+    wheel__level__z_x__in__e = -wheel__b13__z__e*numpy.sin(wheel__theta)
+    wheel__b12__x__e = wheel__level__x_x__in__e + wheel__level__z_x__in__e
+    wheel__contact_arm__x_y__in__e = -wheel__b12__x__e*wheel__r_w
+    wheel__ring_y__in__e = wheel__M__z__f*wheel__m_w*wheel__w_y
+    wheel__ring_z__out__e = wheel__M__y__f*wheel__m_w*wheel__w_z
+    wheel__b1__x__e = wheel__ring_z__out__e - wheel__b12__x__e - wheel__ring_y__in__e
+    wheel__ring_x__out__e = wheel__M__z__f*wheel__m_w*wheel__w_x
+    wheel__ring_z__in__e = wheel__M__x__f*wheel__m_w*wheel__w_z
+    wheel__b1__y__e = wheel__ring_x__out__e - wheel__b12__y__e - wheel__ring_z__in__e
     wheel__ring_x__in__e = wheel__M__y__f*wheel__m_w*wheel__w_x
     wheel__ring_y__out__e = wheel__M__x__f*wheel__m_w*wheel__w_y
-    wheel__level__x_z__in__e = wheel__b13__e*numpy.cos(wheel__phi)*numpy.sin(wheel__theta)
-    wheel__level__y_z__in__e = -wheel__b14__e*numpy.sin(wheel__phi)
-    wheel__level__z_z__in__e = wheel__b9__z__e*numpy.cos(wheel__phi)*numpy.cos(wheel__theta)
-    wheel__b8__z__e = wheel__level__x_z__in__e + wheel__level__y_z__in__e + wheel__level__z_z__in__e
-    wheel__b1__z__e = wheel__ring_y__out__e - F_load - wheel__b8__z__e - wheel__ring_x__in__e
-    wheel__tyre__w__e = -wheel__F_z*wheel__mu*wheel__r_w*(wheel__b15__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s
-    wheel__b19__e = T_drive - wheel__tyre__w__e
-    wheel__slip_x = (-wheel__b15__x__f + wheel__r_w*wheel__spin__f)/wheel__v_ref
-    wheel__alpha = -numpy.arctan(wheel__b15__y__f/wheel__v_ref)
+    wheel__level__x_z__in__e = wheel__b17__e*numpy.cos(wheel__phi)*numpy.sin(wheel__theta)
+    wheel__level__y_z__in__e = -wheel__b18__e*numpy.sin(wheel__phi)
+    wheel__level__z_z__in__e = wheel__b13__z__e*numpy.cos(wheel__phi)*numpy.cos(wheel__theta)
+    wheel__b12__z__e = wheel__level__x_z__in__e + wheel__level__y_z__in__e + wheel__level__z_z__in__e
+    wheel__b1__z__e = wheel__ring_y__out__e - F_load - wheel__b12__z__e - wheel__ring_x__in__e
+    wheel__tyre__w__e = -wheel__F_z*wheel__mu*wheel__r_w*(wheel__b19__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s
+    wheel__b23__e = T_drive - wheel__tyre__w__e
+    wheel__slip_x = (-wheel__b19__x__f + wheel__r_w*wheel__spin__f)/wheel__v_ref
+    wheel__alpha = -numpy.arctan(wheel__b19__y__f/wheel__v_ref)
     _values = (
         0, 0, wheel__M__x__f, wheel__M__x__f, wheel__M__x__f, wheel__M__x__f, 0, 0,
         wheel__M__y__f, wheel__M__y__f, wheel__M__y__f, wheel__M__y__f, -F_load, -F_load, wheel__M__z__f, wheel__M__z__f,
         wheel__M__z__f, wheel__M__z__f, T_drive, T_drive, wheel__spin__f, wheel__spin__f, wheel__spin__f, wheel__spin__f,
-        0, 0, 0, 0, 0, 0, wheel__M__x__f, wheel__M__x__f,
-        wheel__M__x__f, wheel__level__x_x__out__f, wheel__level__x_x__out__f, wheel__M__y__f, wheel__M__y__f, wheel__M__y__f, wheel__level__x_y__out__f, wheel__level__x_y__out__f,
-        wheel__M__z__f, wheel__M__z__f, wheel__M__z__f, wheel__level__x_z__out__f, wheel__level__x_z__out__f, wheel__b9__x__f, wheel__b9__x__f, wheel__b9__x__f,
-        wheel__b9__x__f, wheel__delta__x, wheel__steer_rot__y_x__out__f, wheel__steer_rot__y_x__out__f, wheel__M__y__f, wheel__M__y__f, wheel__level__y_y__out__f, wheel__level__y_y__out__f,
-        wheel__M__z__f, wheel__M__z__f, wheel__level__y_z__out__f, wheel__level__y_z__out__f, wheel__b9__y__f, wheel__b9__y__f, wheel__b9__y__f, wheel__b9__y__f,
-        wheel__steer_rot__y_y__out__f, wheel__steer_rot__y_y__out__f, wheel__b15__y__f, wheel__b15__y__f, wheel__b15__y__f, wheel__tyre_k__e, wheel__M__x__f, wheel__M__x__f,
-        wheel__level__z_x__out__f, wheel__level__z_x__out__f, wheel__M__y__f, wheel__M__y__f, wheel__level__z_y__out__f, wheel__level__z_y__out__f, wheel__M__z__f, wheel__M__z__f,
-        wheel__level__z_z__out__f, wheel__level__z_z__out__f, wheel__b9__z__f, wheel__b9__z__f, wheel__b9__z__f, wheel__tyre_d__e, wheel__F_z, wheel__b9__x__f,
-        wheel__b9__x__f, wheel__steer_rot__x_x__out__f, wheel__steer_rot__x_x__out__f, wheel__b9__y__f, wheel__b9__y__f, wheel__steer_rot__x_y__out__f, wheel__steer_rot__x_y__out__f, wheel__b15__x__f,
-        wheel__b15__x__f, wheel__b15__x__f, wheel__v_s, wheel__v_ref, wheel__mu, wheel__tyre__n__e, -wheel__tyre__n__e, wheel__align__e,
-        wheel__align__e, -wheel__align__e, -wheel__align__e, wheel__M__x__f, wheel__M__x__f, wheel__M__z__f, wheel__M__z__f, wheel__ring_y__in__e,
-        wheel__ring_y__in__e, wheel__M__y__f, wheel__M__y__f, wheel__ring_z__out__e, wheel__ring_z__out__e, wheel__spin__f, wheel__spin__f, wheel__tyre__t__e,
-        wheel__tyre__t__e, wheel__tyre__t__e, wheel__tyre__t__e, wheel__tyre__t__e, wheel__steer_rot__x_x__in__e, wheel__steer_rot__x_x__in__e, wheel__tyre__n__e, wheel__tyre__n__e,
-        wheel__tyre__n__e, wheel__tyre__n__e, wheel__steer_rot__y_x__in__e, wheel__steer_rot__y_x__in__e, wheel__b13__e, wheel__b13__e, wheel__b13__e, wheel__b13__e,
-        wheel__level__x_x__in__e, wheel__level__x_x__in__e, wheel__weight__e, wheel__weight__e, wheel__tyre_k__e, wheel__tyre_d__e, wheel__b9__z__e, wheel__b9__z__e,
-        wheel__b9__z__e, wheel__level__z_x__in__e, wheel__level__z_x__in__e, wheel__b8__x__e, wheel__b1__x__e, wheel__M__y__f, wheel__M__z__f, wheel__M__z__f,
-        wheel__ring_x__out__e, wheel__ring_x__out__e, wheel__M__x__f, wheel__ring_z__in__e, wheel__ring_z__in__e, wheel__b13__e, wheel__b13__e, wheel__level__x_y__in__e,
-        wheel__level__x_y__in__e, wheel__tyre__t__e, wheel__tyre__t__e, wheel__steer_rot__x_y__in__e, wheel__steer_rot__x_y__in__e, wheel__tyre__n__e, wheel__tyre__n__e, wheel__steer_rot__y_y__in__e,
-        wheel__steer_rot__y_y__in__e, wheel__b14__e, wheel__b14__e, wheel__b14__e, wheel__b14__e, wheel__level__y_y__in__e, wheel__level__y_y__in__e, wheel__b9__z__e,
-        wheel__b9__z__e, wheel__level__z_y__in__e, wheel__level__z_y__in__e, wheel__b8__y__e, wheel__b1__y__e, wheel__M__y__f, wheel__ring_x__in__e, wheel__ring_x__in__e,
-        wheel__M__x__f, wheel__ring_y__out__e, wheel__ring_y__out__e, wheel__b13__e, wheel__b13__e, wheel__level__x_z__in__e, wheel__level__x_z__in__e, wheel__b14__e,
-        wheel__b14__e, wheel__level__y_z__in__e, wheel__level__y_z__in__e, wheel__b9__z__e, wheel__b9__z__e, wheel__level__z_z__in__e, wheel__level__z_z__in__e, wheel__b8__z__e,
-        wheel__b1__z__e, wheel__b1__x__e, wheel__b1__y__e, wheel__b1__z__e, wheel__b9__z__f, wheel__b9__z__f, wheel__b9__z__f, wheel__b9__z__f,
-        wheel__tyre__w__e, wheel__tyre__w__e, wheel__b19__e, wheel__b19__e, 0, 0, wheel__slip_x, wheel__alpha,
-        -wheel__tyre__t__e, wheel__spin__f,
+        0, 0, 0, 0, 0, 0, wheel__M__x__f, 0,
+        0, 0, 0, 0, 0, 0, 0, wheel__M__x__f,
+        wheel__M__x__f, wheel__M__x__f, wheel__level__x_x__out__f, wheel__level__x_x__out__f, wheel__M__y__f, 0, 0, 0,
+        0, 0, 0, 0, 0, wheel__M__y__f, wheel__M__y__f, wheel__M__y__f,
+        wheel__level__x_y__out__f, wheel__level__x_y__out__f, wheel__M__z__f, wheel__M__z__f, wheel__M__z__f, wheel__M__z__f, wheel__level__x_z__out__f, wheel__level__x_z__out__f,
+        wheel__b13__x__f, wheel__b13__x__f, wheel__b13__x__f, wheel__b13__x__f, wheel__delta__x, wheel__steer_rot__y_x__out__f, wheel__steer_rot__y_x__out__f, wheel__M__y__f,
+        wheel__M__y__f, wheel__level__y_y__out__f, wheel__level__y_y__out__f, wheel__M__z__f, wheel__M__z__f, wheel__level__y_z__out__f, wheel__level__y_z__out__f, wheel__b13__y__f,
+        wheel__b13__y__f, wheel__b13__y__f, wheel__b13__y__f, wheel__steer_rot__y_y__out__f, wheel__steer_rot__y_y__out__f, wheel__b19__y__f, wheel__b19__y__f, wheel__b19__y__f,
+        wheel__tyre_k__e, wheel__M__x__f, wheel__M__x__f, wheel__level__z_x__out__f, wheel__level__z_x__out__f, wheel__M__y__f, wheel__M__y__f, wheel__level__z_y__out__f,
+        wheel__level__z_y__out__f, wheel__M__z__f, wheel__M__z__f, wheel__level__z_z__out__f, wheel__level__z_z__out__f, wheel__b13__z__f, wheel__b13__z__f, wheel__b13__z__f,
+        wheel__tyre_d__e, wheel__F_z, wheel__b13__x__f, wheel__b13__x__f, wheel__steer_rot__x_x__out__f, wheel__steer_rot__x_x__out__f, wheel__b13__y__f, wheel__b13__y__f,
+        wheel__steer_rot__x_y__out__f, wheel__steer_rot__x_y__out__f, wheel__b19__x__f, wheel__b19__x__f, wheel__b19__x__f, wheel__v_s, wheel__v_ref, wheel__mu,
+        wheel__tyre__n__e, -wheel__tyre__n__e, wheel__align__e, wheel__align__e, -wheel__align__e, -wheel__align__e, wheel__spin__f, wheel__spin__f,
+        wheel__tyre__t__e, wheel__tyre__t__e, wheel__tyre__t__e, wheel__tyre__t__e, wheel__tyre__t__e, wheel__steer_rot__x_x__in__e, wheel__steer_rot__x_x__in__e, wheel__tyre__n__e,
+        wheel__tyre__n__e, wheel__tyre__n__e, wheel__tyre__n__e, wheel__steer_rot__y_x__in__e, wheel__steer_rot__y_x__in__e, wheel__b17__e, wheel__b17__e, wheel__b17__e,
+        wheel__b17__e, wheel__level__x_y__in__e, wheel__level__x_y__in__e, wheel__tyre__t__e, wheel__tyre__t__e, wheel__steer_rot__x_y__in__e, wheel__steer_rot__x_y__in__e, wheel__tyre__n__e,
+        wheel__tyre__n__e, wheel__steer_rot__y_y__in__e, wheel__steer_rot__y_y__in__e, wheel__b18__e, wheel__b18__e, wheel__b18__e, wheel__b18__e, wheel__level__y_y__in__e,
+        wheel__level__y_y__in__e, wheel__weight__e, wheel__weight__e, wheel__tyre_k__e, wheel__tyre_d__e, wheel__b13__z__e, wheel__b13__z__e, wheel__b13__z__e,
+        wheel__level__z_y__in__e, wheel__level__z_y__in__e, wheel__b12__y__e, wheel__b12__y__e, wheel__b12__y__e, wheel__b12__y__e, wheel__contact_arm__y_x__in__e, wheel__contact_arm__y_x__in__e,
+        wheel__contact_arm__y_x__in__e, wheel__contact_arm__y_x__in__e, wheel__contact_arm__y_x__in__e, wheel__b17__e, wheel__b17__e, wheel__level__x_x__in__e, wheel__level__x_x__in__e, wheel__b13__z__e,
+        wheel__b13__z__e, wheel__level__z_x__in__e, wheel__level__z_x__in__e, wheel__b12__x__e, wheel__b12__x__e, wheel__b12__x__e, wheel__b12__x__e, wheel__contact_arm__x_y__in__e,
+        wheel__contact_arm__x_y__in__e, wheel__contact_arm__x_y__in__e, wheel__contact_arm__x_y__in__e, wheel__contact_arm__x_y__in__e, wheel__M__x__f, wheel__M__x__f, wheel__M__z__f, wheel__M__z__f,
+        wheel__ring_y__in__e, wheel__ring_y__in__e, wheel__M__y__f, wheel__M__y__f, wheel__ring_z__out__e, wheel__ring_z__out__e, wheel__b12__x__e, wheel__b1__x__e,
+        wheel__M__y__f, wheel__M__z__f, wheel__M__z__f, wheel__ring_x__out__e, wheel__ring_x__out__e, wheel__M__x__f, wheel__ring_z__in__e, wheel__ring_z__in__e,
+        wheel__b12__y__e, wheel__b1__y__e, wheel__M__y__f, wheel__ring_x__in__e, wheel__ring_x__in__e, wheel__M__x__f, wheel__ring_y__out__e, wheel__ring_y__out__e,
+        wheel__b17__e, wheel__b17__e, wheel__level__x_z__in__e, wheel__level__x_z__in__e, wheel__b18__e, wheel__b18__e, wheel__level__y_z__in__e, wheel__level__y_z__in__e,
+        wheel__b13__z__e, wheel__b13__z__e, wheel__level__z_z__in__e, wheel__level__z_z__in__e, wheel__b12__z__e, wheel__b12__z__e, wheel__b1__z__e, wheel__b1__x__e,
+        wheel__b1__y__e, wheel__b1__z__e, wheel__b13__z__f, wheel__b13__z__f, wheel__b13__z__f, wheel__b13__z__f, wheel__tyre__w__e, wheel__tyre__w__e,
+        wheel__b23__e, wheel__b23__e, 0, 0, wheel__slip_x, wheel__alpha, -wheel__tyre__t__e, wheel__spin__f,
     )
     return {_name: _full * _value for _name, _value in zip(SIGNALS, _values)}
 
 
 ENERGIES = ('wheel.M.x', 'wheel.M.y', 'wheel.M.z', 'wheel.tyre_k', 'wheel.spin')
-SOURCES = ('load.x', 'load.y', 'load.z', 'drive', 'hold', 'wheel.weight', 'wheel.align')
+SOURCES = ('load.x', 'load.y', 'load.z', 'drive', 'hold', 'carrier.x', 'carrier.y', 'wheel.weight', 'wheel.align')
 DISSIPATORS = ('wheel.tyre_d', 'wheel.tyre', 'wheel.king')
 
 
@@ -521,40 +527,42 @@ def powers(t, _X, _U, p):
     wheel__level__x_x__out__f = wheel__M__x__f*numpy.cos(wheel__theta)
     wheel__level__x_y__out__f = wheel__M__y__f*numpy.sin(wheel__phi)*numpy.sin(wheel__theta)
     wheel__level__x_z__out__f = wheel__M__z__f*numpy.cos(wheel__phi)*numpy.sin(wheel__theta)
-    wheel__b9__x__f = wheel__level__x_x__out__f + wheel__level__x_y__out__f + wheel__level__x_z__out__f
-    wheel__steer_rot__y_x__out__f = -wheel__b9__x__f*numpy.sin(wheel__delta__x)
+    wheel__b13__x__f = wheel__level__x_x__out__f + wheel__level__x_y__out__f + wheel__level__x_z__out__f
+    wheel__steer_rot__y_x__out__f = -wheel__b13__x__f*numpy.sin(wheel__delta__x)
     wheel__level__y_y__out__f = wheel__M__y__f*numpy.cos(wheel__phi)
     wheel__level__y_z__out__f = -wheel__M__z__f*numpy.sin(wheel__phi)
-    wheel__b9__y__f = wheel__level__y_y__out__f + wheel__level__y_z__out__f
-    wheel__steer_rot__y_y__out__f = wheel__b9__y__f*numpy.cos(wheel__delta__x)
-    wheel__b15__y__f = wheel__steer_rot__y_x__out__f + wheel__steer_rot__y_y__out__f
+    wheel__b13__y__f = wheel__level__y_y__out__f + wheel__level__y_z__out__f
+    wheel__steer_rot__y_y__out__f = wheel__b13__y__f*numpy.cos(wheel__delta__x)
+    wheel__b19__y__f = wheel__steer_rot__y_x__out__f + wheel__steer_rot__y_y__out__f
     wheel__tyre_k__e = wheel__k_t*wheel__tyre_k__q
     wheel__level__z_x__out__f = -wheel__M__x__f*numpy.sin(wheel__theta)
     wheel__level__z_y__out__f = wheel__M__y__f*numpy.cos(wheel__theta)*numpy.sin(wheel__phi)
     wheel__level__z_z__out__f = wheel__M__z__f*numpy.cos(wheel__phi)*numpy.cos(wheel__theta)
-    wheel__b9__z__f = wheel__level__z_x__out__f + wheel__level__z_y__out__f + wheel__level__z_z__out__f
-    wheel__tyre_d__e = wheel__b9__z__f*wheel__d_t
+    wheel__b13__z__f = wheel__level__z_x__out__f + wheel__level__z_y__out__f + wheel__level__z_z__out__f
+    wheel__tyre_d__e = wheel__b13__z__f*wheel__d_t
     wheel__F_z = functools.reduce(numpy.maximum, [0, -wheel__tyre_d__e - wheel__tyre_k__e])
-    wheel__steer_rot__x_x__out__f = wheel__b9__x__f*numpy.cos(wheel__delta__x)
-    wheel__steer_rot__x_y__out__f = wheel__b9__y__f*numpy.sin(wheel__delta__x)
-    wheel__b15__x__f = wheel__steer_rot__x_x__out__f + wheel__steer_rot__x_y__out__f
-    wheel__v_s = numpy.sqrt(wheel__b15__y__f**2 + wheel__vs_eps**2 + (wheel__b15__x__f - wheel__r_w*wheel__spin__f)**2)
-    wheel__v_ref = functools.reduce(numpy.maximum, [wheel__b15__x__f, wheel__v_eps])
+    wheel__steer_rot__x_x__out__f = wheel__b13__x__f*numpy.cos(wheel__delta__x)
+    wheel__steer_rot__x_y__out__f = wheel__b13__y__f*numpy.sin(wheel__delta__x)
+    wheel__b19__x__f = wheel__steer_rot__x_x__out__f + wheel__steer_rot__x_y__out__f
+    wheel__v_s = numpy.sqrt(wheel__b19__y__f**2 + wheel__vs_eps**2 + (wheel__b19__x__f - wheel__r_w*wheel__spin__f)**2)
+    wheel__v_ref = functools.reduce(numpy.maximum, [wheel__b19__x__f, wheel__v_eps])
     wheel__mu = wheel__D*numpy.sin(wheel__C*numpy.arctan(-wheel__E*(-numpy.arctan(wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref))
-    wheel__tyre__n__e = wheel__F_z*wheel__b15__y__f*wheel__mu/wheel__v_s
-    wheel__tyre__t__e = wheel__F_z*wheel__mu*(wheel__b15__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s
+    wheel__tyre__n__e = wheel__F_z*wheel__b19__y__f*wheel__mu/wheel__v_s
+    wheel__tyre__t__e = wheel__F_z*wheel__mu*(wheel__b19__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s
     wheel__weight__e = -wheel__g*wheel__m_w
-    wheel__tyre__w__e = -wheel__F_z*wheel__mu*wheel__r_w*(wheel__b15__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s
+    wheel__tyre__w__e = -wheel__F_z*wheel__mu*wheel__r_w*(wheel__b19__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s
     return {
         'load.x': _full * (0),
         'load.y': _full * (0),
         'load.z': _full * (-F_load*wheel__M__z__f),
         'drive': _full * (T_drive*wheel__spin__f),
         'hold': _full * (0),
-        'wheel.weight': _full * (wheel__b9__z__f*wheel__weight__e),
+        'carrier.x': _full * (0),
+        'carrier.y': _full * (0),
+        'wheel.weight': _full * (wheel__b13__z__f*wheel__weight__e),
         'wheel.align': _full * (0),
-        'wheel.tyre_d': _full * (wheel__b9__z__f*wheel__tyre_d__e),
-        'wheel.tyre': _full * (wheel__b15__x__f*wheel__tyre__t__e + wheel__b15__y__f*wheel__tyre__n__e + wheel__spin__f*wheel__tyre__w__e),
+        'wheel.tyre_d': _full * (wheel__b13__z__f*wheel__tyre_d__e),
+        'wheel.tyre': _full * (wheel__b19__x__f*wheel__tyre__t__e + wheel__b19__y__f*wheel__tyre__n__e + wheel__spin__f*wheel__tyre__w__e),
         'wheel.king': _full * (0),
     }
 
@@ -583,25 +591,25 @@ def audit_jac_values(t, x, u, p):
     _d1_wheel__level__x_y__out__f = _d0_wheel__M__x__f*math.sin(wheel__phi)*math.sin(wheel__theta)
     wheel__level__x_z__out__f = wheel__M__z__f*math.cos(wheel__phi)*math.sin(wheel__theta)
     _d2_wheel__level__x_z__out__f = _d0_wheel__M__x__f*math.cos(wheel__phi)*math.sin(wheel__theta)
-    wheel__b9__x__f = wheel__level__x_x__out__f + wheel__level__x_y__out__f + wheel__level__x_z__out__f
-    wheel__steer_rot__y_x__out__f = -wheel__b9__x__f*math.sin(wheel__delta__x)
+    wheel__b13__x__f = wheel__level__x_x__out__f + wheel__level__x_y__out__f + wheel__level__x_z__out__f
+    wheel__steer_rot__y_x__out__f = -wheel__b13__x__f*math.sin(wheel__delta__x)
     _d0_wheel__steer_rot__y_x__out__f = -_d0_wheel__level__x_x__out__f*math.sin(wheel__delta__x)
     _d1_wheel__steer_rot__y_x__out__f = -_d1_wheel__level__x_y__out__f*math.sin(wheel__delta__x)
     _d2_wheel__steer_rot__y_x__out__f = -_d2_wheel__level__x_z__out__f*math.sin(wheel__delta__x)
-    _d5_wheel__steer_rot__y_x__out__f = -wheel__b9__x__f*math.cos(wheel__delta__x)
+    _d5_wheel__steer_rot__y_x__out__f = -wheel__b13__x__f*math.cos(wheel__delta__x)
     wheel__level__y_y__out__f = wheel__M__y__f*math.cos(wheel__phi)
     _d1_wheel__level__y_y__out__f = _d0_wheel__M__x__f*math.cos(wheel__phi)
     wheel__level__y_z__out__f = -wheel__M__z__f*math.sin(wheel__phi)
     _d2_wheel__level__y_z__out__f = -_d0_wheel__M__x__f*math.sin(wheel__phi)
-    wheel__b9__y__f = wheel__level__y_y__out__f + wheel__level__y_z__out__f
-    wheel__steer_rot__y_y__out__f = wheel__b9__y__f*math.cos(wheel__delta__x)
+    wheel__b13__y__f = wheel__level__y_y__out__f + wheel__level__y_z__out__f
+    wheel__steer_rot__y_y__out__f = wheel__b13__y__f*math.cos(wheel__delta__x)
     _d1_wheel__steer_rot__y_y__out__f = _d1_wheel__level__y_y__out__f*math.cos(wheel__delta__x)
     _d2_wheel__steer_rot__y_y__out__f = _d2_wheel__level__y_z__out__f*math.cos(wheel__delta__x)
-    _d5_wheel__steer_rot__y_y__out__f = -wheel__b9__y__f*math.sin(wheel__delta__x)
-    wheel__b15__y__f = wheel__steer_rot__y_x__out__f + wheel__steer_rot__y_y__out__f
-    _d1_wheel__b15__y__f = _d1_wheel__steer_rot__y_x__out__f + _d1_wheel__steer_rot__y_y__out__f
-    _d2_wheel__b15__y__f = _d2_wheel__steer_rot__y_x__out__f + _d2_wheel__steer_rot__y_y__out__f
-    _d5_wheel__b15__y__f = _d5_wheel__steer_rot__y_x__out__f + _d5_wheel__steer_rot__y_y__out__f
+    _d5_wheel__steer_rot__y_y__out__f = -wheel__b13__y__f*math.sin(wheel__delta__x)
+    wheel__b19__y__f = wheel__steer_rot__y_x__out__f + wheel__steer_rot__y_y__out__f
+    _d1_wheel__b19__y__f = _d1_wheel__steer_rot__y_x__out__f + _d1_wheel__steer_rot__y_y__out__f
+    _d2_wheel__b19__y__f = _d2_wheel__steer_rot__y_x__out__f + _d2_wheel__steer_rot__y_y__out__f
+    _d5_wheel__b19__y__f = _d5_wheel__steer_rot__y_x__out__f + _d5_wheel__steer_rot__y_y__out__f
     wheel__tyre_k__e = wheel__k_t*wheel__tyre_k__q
     wheel__level__z_x__out__f = -wheel__M__x__f*math.sin(wheel__theta)
     _d0_wheel__level__z_x__out__f = -_d0_wheel__M__x__f*math.sin(wheel__theta)
@@ -609,8 +617,8 @@ def audit_jac_values(t, x, u, p):
     _d1_wheel__level__z_y__out__f = _d0_wheel__M__x__f*math.cos(wheel__theta)*math.sin(wheel__phi)
     wheel__level__z_z__out__f = wheel__M__z__f*math.cos(wheel__phi)*math.cos(wheel__theta)
     _d2_wheel__level__z_z__out__f = _d0_wheel__M__x__f*math.cos(wheel__phi)*math.cos(wheel__theta)
-    wheel__b9__z__f = wheel__level__z_x__out__f + wheel__level__z_y__out__f + wheel__level__z_z__out__f
-    wheel__tyre_d__e = wheel__b9__z__f*wheel__d_t
+    wheel__b13__z__f = wheel__level__z_x__out__f + wheel__level__z_y__out__f + wheel__level__z_z__out__f
+    wheel__tyre_d__e = wheel__b13__z__f*wheel__d_t
     _d0_wheel__tyre_d__e = _d0_wheel__level__z_x__out__f*wheel__d_t
     _d1_wheel__tyre_d__e = _d1_wheel__level__z_y__out__f*wheel__d_t
     _d2_wheel__tyre_d__e = _d2_wheel__level__z_z__out__f*wheel__d_t
@@ -619,61 +627,61 @@ def audit_jac_values(t, x, u, p):
     _d1_wheel__F_z = _d1_wheel__tyre_d__e*(((0) if (wheel__tyre_d__e + wheel__tyre_k__e >= 0) else (-1)))
     _d2_wheel__F_z = _d2_wheel__tyre_d__e*(((0) if (wheel__tyre_d__e + wheel__tyre_k__e >= 0) else (-1)))
     _d3_wheel__F_z = wheel__k_t*(((0) if (wheel__tyre_d__e + wheel__tyre_k__e >= 0) else (-1)))
-    wheel__steer_rot__x_x__out__f = wheel__b9__x__f*math.cos(wheel__delta__x)
+    wheel__steer_rot__x_x__out__f = wheel__b13__x__f*math.cos(wheel__delta__x)
     _d0_wheel__steer_rot__x_x__out__f = _d0_wheel__level__x_x__out__f*math.cos(wheel__delta__x)
     _d1_wheel__steer_rot__x_x__out__f = _d1_wheel__level__x_y__out__f*math.cos(wheel__delta__x)
     _d2_wheel__steer_rot__x_x__out__f = _d2_wheel__level__x_z__out__f*math.cos(wheel__delta__x)
-    _d5_wheel__steer_rot__x_x__out__f = -wheel__b9__x__f*math.sin(wheel__delta__x)
-    wheel__steer_rot__x_y__out__f = wheel__b9__y__f*math.sin(wheel__delta__x)
+    _d5_wheel__steer_rot__x_x__out__f = -wheel__b13__x__f*math.sin(wheel__delta__x)
+    wheel__steer_rot__x_y__out__f = wheel__b13__y__f*math.sin(wheel__delta__x)
     _d1_wheel__steer_rot__x_y__out__f = _d1_wheel__level__y_y__out__f*math.sin(wheel__delta__x)
     _d2_wheel__steer_rot__x_y__out__f = _d2_wheel__level__y_z__out__f*math.sin(wheel__delta__x)
-    _d5_wheel__steer_rot__x_y__out__f = wheel__b9__y__f*math.cos(wheel__delta__x)
-    wheel__b15__x__f = wheel__steer_rot__x_x__out__f + wheel__steer_rot__x_y__out__f
-    _d1_wheel__b15__x__f = _d1_wheel__steer_rot__x_x__out__f + _d1_wheel__steer_rot__x_y__out__f
-    _d2_wheel__b15__x__f = _d2_wheel__steer_rot__x_x__out__f + _d2_wheel__steer_rot__x_y__out__f
-    _d5_wheel__b15__x__f = _d5_wheel__steer_rot__x_x__out__f + _d5_wheel__steer_rot__x_y__out__f
-    wheel__v_s = math.sqrt(wheel__b15__y__f**2 + wheel__vs_eps**2 + (wheel__b15__x__f - wheel__r_w*wheel__spin__f)**2)
-    _d0_wheel__v_s = _d0_wheel__steer_rot__x_x__out__f*((((1/2)*(2*wheel__b15__x__f - 2*wheel__r_w*wheel__spin__f)/math.sqrt(wheel__b15__y__f**2 + wheel__vs_eps**2 + (wheel__b15__x__f - wheel__r_w*wheel__spin__f)**2)) if (wheel__b15__y__f**2 + wheel__vs_eps**2 + (wheel__b15__x__f - wheel__r_w*wheel__spin__f)**2 != 0) else (0))) + _d0_wheel__steer_rot__y_x__out__f*(((wheel__b15__y__f/math.sqrt(wheel__b15__y__f**2 + wheel__vs_eps**2 + (wheel__b15__x__f - wheel__r_w*wheel__spin__f)**2)) if (wheel__b15__y__f**2 + wheel__vs_eps**2 + (wheel__b15__x__f - wheel__r_w*wheel__spin__f)**2 != 0) else (0)))
-    _d1_wheel__v_s = _d1_wheel__b15__x__f*((((1/2)*(2*wheel__b15__x__f - 2*wheel__r_w*wheel__spin__f)/math.sqrt(wheel__b15__y__f**2 + wheel__vs_eps**2 + (wheel__b15__x__f - wheel__r_w*wheel__spin__f)**2)) if (wheel__b15__y__f**2 + wheel__vs_eps**2 + (wheel__b15__x__f - wheel__r_w*wheel__spin__f)**2 != 0) else (0))) + _d1_wheel__b15__y__f*(((wheel__b15__y__f/math.sqrt(wheel__b15__y__f**2 + wheel__vs_eps**2 + (wheel__b15__x__f - wheel__r_w*wheel__spin__f)**2)) if (wheel__b15__y__f**2 + wheel__vs_eps**2 + (wheel__b15__x__f - wheel__r_w*wheel__spin__f)**2 != 0) else (0)))
-    _d2_wheel__v_s = _d2_wheel__b15__x__f*((((1/2)*(2*wheel__b15__x__f - 2*wheel__r_w*wheel__spin__f)/math.sqrt(wheel__b15__y__f**2 + wheel__vs_eps**2 + (wheel__b15__x__f - wheel__r_w*wheel__spin__f)**2)) if (wheel__b15__y__f**2 + wheel__vs_eps**2 + (wheel__b15__x__f - wheel__r_w*wheel__spin__f)**2 != 0) else (0))) + _d2_wheel__b15__y__f*(((wheel__b15__y__f/math.sqrt(wheel__b15__y__f**2 + wheel__vs_eps**2 + (wheel__b15__x__f - wheel__r_w*wheel__spin__f)**2)) if (wheel__b15__y__f**2 + wheel__vs_eps**2 + (wheel__b15__x__f - wheel__r_w*wheel__spin__f)**2 != 0) else (0)))
-    _d4_wheel__v_s = _d4_wheel__spin__f*(((-(1/2)*wheel__r_w*(2*wheel__b15__x__f - 2*wheel__r_w*wheel__spin__f)/math.sqrt(wheel__b15__y__f**2 + wheel__vs_eps**2 + (wheel__b15__x__f - wheel__r_w*wheel__spin__f)**2)) if (wheel__b15__y__f**2 + wheel__vs_eps**2 + (wheel__b15__x__f - wheel__r_w*wheel__spin__f)**2 != 0) else (0)))
-    _d5_wheel__v_s = _d5_wheel__b15__x__f*((((1/2)*(2*wheel__b15__x__f - 2*wheel__r_w*wheel__spin__f)/math.sqrt(wheel__b15__y__f**2 + wheel__vs_eps**2 + (wheel__b15__x__f - wheel__r_w*wheel__spin__f)**2)) if (wheel__b15__y__f**2 + wheel__vs_eps**2 + (wheel__b15__x__f - wheel__r_w*wheel__spin__f)**2 != 0) else (0))) + _d5_wheel__b15__y__f*(((wheel__b15__y__f/math.sqrt(wheel__b15__y__f**2 + wheel__vs_eps**2 + (wheel__b15__x__f - wheel__r_w*wheel__spin__f)**2)) if (wheel__b15__y__f**2 + wheel__vs_eps**2 + (wheel__b15__x__f - wheel__r_w*wheel__spin__f)**2 != 0) else (0)))
-    wheel__v_ref = max(wheel__b15__x__f, wheel__v_eps)
-    _d0_wheel__v_ref = _d0_wheel__steer_rot__x_x__out__f*(((1) if (wheel__b15__x__f >= wheel__v_eps) else (0)))
-    _d1_wheel__v_ref = _d1_wheel__b15__x__f*(((1) if (wheel__b15__x__f >= wheel__v_eps) else (0)))
-    _d2_wheel__v_ref = _d2_wheel__b15__x__f*(((1) if (wheel__b15__x__f >= wheel__v_eps) else (0)))
-    _d5_wheel__v_ref = _d5_wheel__b15__x__f*(((1) if (wheel__b15__x__f >= wheel__v_eps) else (0)))
+    _d5_wheel__steer_rot__x_y__out__f = wheel__b13__y__f*math.cos(wheel__delta__x)
+    wheel__b19__x__f = wheel__steer_rot__x_x__out__f + wheel__steer_rot__x_y__out__f
+    _d1_wheel__b19__x__f = _d1_wheel__steer_rot__x_x__out__f + _d1_wheel__steer_rot__x_y__out__f
+    _d2_wheel__b19__x__f = _d2_wheel__steer_rot__x_x__out__f + _d2_wheel__steer_rot__x_y__out__f
+    _d5_wheel__b19__x__f = _d5_wheel__steer_rot__x_x__out__f + _d5_wheel__steer_rot__x_y__out__f
+    wheel__v_s = math.sqrt(wheel__b19__y__f**2 + wheel__vs_eps**2 + (wheel__b19__x__f - wheel__r_w*wheel__spin__f)**2)
+    _d0_wheel__v_s = _d0_wheel__steer_rot__x_x__out__f*((((1/2)*(2*wheel__b19__x__f - 2*wheel__r_w*wheel__spin__f)/math.sqrt(wheel__b19__y__f**2 + wheel__vs_eps**2 + (wheel__b19__x__f - wheel__r_w*wheel__spin__f)**2)) if (wheel__b19__y__f**2 + wheel__vs_eps**2 + (wheel__b19__x__f - wheel__r_w*wheel__spin__f)**2 != 0) else (0))) + _d0_wheel__steer_rot__y_x__out__f*(((wheel__b19__y__f/math.sqrt(wheel__b19__y__f**2 + wheel__vs_eps**2 + (wheel__b19__x__f - wheel__r_w*wheel__spin__f)**2)) if (wheel__b19__y__f**2 + wheel__vs_eps**2 + (wheel__b19__x__f - wheel__r_w*wheel__spin__f)**2 != 0) else (0)))
+    _d1_wheel__v_s = _d1_wheel__b19__x__f*((((1/2)*(2*wheel__b19__x__f - 2*wheel__r_w*wheel__spin__f)/math.sqrt(wheel__b19__y__f**2 + wheel__vs_eps**2 + (wheel__b19__x__f - wheel__r_w*wheel__spin__f)**2)) if (wheel__b19__y__f**2 + wheel__vs_eps**2 + (wheel__b19__x__f - wheel__r_w*wheel__spin__f)**2 != 0) else (0))) + _d1_wheel__b19__y__f*(((wheel__b19__y__f/math.sqrt(wheel__b19__y__f**2 + wheel__vs_eps**2 + (wheel__b19__x__f - wheel__r_w*wheel__spin__f)**2)) if (wheel__b19__y__f**2 + wheel__vs_eps**2 + (wheel__b19__x__f - wheel__r_w*wheel__spin__f)**2 != 0) else (0)))
+    _d2_wheel__v_s = _d2_wheel__b19__x__f*((((1/2)*(2*wheel__b19__x__f - 2*wheel__r_w*wheel__spin__f)/math.sqrt(wheel__b19__y__f**2 + wheel__vs_eps**2 + (wheel__b19__x__f - wheel__r_w*wheel__spin__f)**2)) if (wheel__b19__y__f**2 + wheel__vs_eps**2 + (wheel__b19__x__f - wheel__r_w*wheel__spin__f)**2 != 0) else (0))) + _d2_wheel__b19__y__f*(((wheel__b19__y__f/math.sqrt(wheel__b19__y__f**2 + wheel__vs_eps**2 + (wheel__b19__x__f - wheel__r_w*wheel__spin__f)**2)) if (wheel__b19__y__f**2 + wheel__vs_eps**2 + (wheel__b19__x__f - wheel__r_w*wheel__spin__f)**2 != 0) else (0)))
+    _d4_wheel__v_s = _d4_wheel__spin__f*(((-(1/2)*wheel__r_w*(2*wheel__b19__x__f - 2*wheel__r_w*wheel__spin__f)/math.sqrt(wheel__b19__y__f**2 + wheel__vs_eps**2 + (wheel__b19__x__f - wheel__r_w*wheel__spin__f)**2)) if (wheel__b19__y__f**2 + wheel__vs_eps**2 + (wheel__b19__x__f - wheel__r_w*wheel__spin__f)**2 != 0) else (0)))
+    _d5_wheel__v_s = _d5_wheel__b19__x__f*((((1/2)*(2*wheel__b19__x__f - 2*wheel__r_w*wheel__spin__f)/math.sqrt(wheel__b19__y__f**2 + wheel__vs_eps**2 + (wheel__b19__x__f - wheel__r_w*wheel__spin__f)**2)) if (wheel__b19__y__f**2 + wheel__vs_eps**2 + (wheel__b19__x__f - wheel__r_w*wheel__spin__f)**2 != 0) else (0))) + _d5_wheel__b19__y__f*(((wheel__b19__y__f/math.sqrt(wheel__b19__y__f**2 + wheel__vs_eps**2 + (wheel__b19__x__f - wheel__r_w*wheel__spin__f)**2)) if (wheel__b19__y__f**2 + wheel__vs_eps**2 + (wheel__b19__x__f - wheel__r_w*wheel__spin__f)**2 != 0) else (0)))
+    wheel__v_ref = max(wheel__b19__x__f, wheel__v_eps)
+    _d0_wheel__v_ref = _d0_wheel__steer_rot__x_x__out__f*(((1) if (wheel__b19__x__f >= wheel__v_eps) else (0)))
+    _d1_wheel__v_ref = _d1_wheel__b19__x__f*(((1) if (wheel__b19__x__f >= wheel__v_eps) else (0)))
+    _d2_wheel__v_ref = _d2_wheel__b19__x__f*(((1) if (wheel__b19__x__f >= wheel__v_eps) else (0)))
+    _d5_wheel__v_ref = _d5_wheel__b19__x__f*(((1) if (wheel__b19__x__f >= wheel__v_eps) else (0)))
     wheel__mu = wheel__D*math.sin(wheel__C*math.atan(-wheel__E*(-math.atan(wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref))
     _d0_wheel__mu = _d0_wheel__v_ref*wheel__C*wheel__D*(-wheel__E*(-wheel__B*wheel__v_s/wheel__v_ref**2 + wheel__B*wheel__v_s/(wheel__v_ref**2*(1 + wheel__B**2*wheel__v_s**2/wheel__v_ref**2))) - wheel__B*wheel__v_s/wheel__v_ref**2)*math.cos(wheel__C*math.atan(-wheel__E*(-math.atan(wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref))/(1 + (-wheel__E*(-math.atan(wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref)**2) + _d0_wheel__v_s*wheel__C*wheel__D*(wheel__B/wheel__v_ref - wheel__E*(wheel__B/wheel__v_ref - wheel__B/(wheel__v_ref*(1 + wheel__B**2*wheel__v_s**2/wheel__v_ref**2))))*math.cos(wheel__C*math.atan(-wheel__E*(-math.atan(wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref))/(1 + (-wheel__E*(-math.atan(wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref)**2)
     _d1_wheel__mu = _d1_wheel__v_ref*wheel__C*wheel__D*(-wheel__E*(-wheel__B*wheel__v_s/wheel__v_ref**2 + wheel__B*wheel__v_s/(wheel__v_ref**2*(1 + wheel__B**2*wheel__v_s**2/wheel__v_ref**2))) - wheel__B*wheel__v_s/wheel__v_ref**2)*math.cos(wheel__C*math.atan(-wheel__E*(-math.atan(wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref))/(1 + (-wheel__E*(-math.atan(wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref)**2) + _d1_wheel__v_s*wheel__C*wheel__D*(wheel__B/wheel__v_ref - wheel__E*(wheel__B/wheel__v_ref - wheel__B/(wheel__v_ref*(1 + wheel__B**2*wheel__v_s**2/wheel__v_ref**2))))*math.cos(wheel__C*math.atan(-wheel__E*(-math.atan(wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref))/(1 + (-wheel__E*(-math.atan(wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref)**2)
     _d2_wheel__mu = _d2_wheel__v_ref*wheel__C*wheel__D*(-wheel__E*(-wheel__B*wheel__v_s/wheel__v_ref**2 + wheel__B*wheel__v_s/(wheel__v_ref**2*(1 + wheel__B**2*wheel__v_s**2/wheel__v_ref**2))) - wheel__B*wheel__v_s/wheel__v_ref**2)*math.cos(wheel__C*math.atan(-wheel__E*(-math.atan(wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref))/(1 + (-wheel__E*(-math.atan(wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref)**2) + _d2_wheel__v_s*wheel__C*wheel__D*(wheel__B/wheel__v_ref - wheel__E*(wheel__B/wheel__v_ref - wheel__B/(wheel__v_ref*(1 + wheel__B**2*wheel__v_s**2/wheel__v_ref**2))))*math.cos(wheel__C*math.atan(-wheel__E*(-math.atan(wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref))/(1 + (-wheel__E*(-math.atan(wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref)**2)
     _d4_wheel__mu = _d4_wheel__v_s*wheel__C*wheel__D*(wheel__B/wheel__v_ref - wheel__E*(wheel__B/wheel__v_ref - wheel__B/(wheel__v_ref*(1 + wheel__B**2*wheel__v_s**2/wheel__v_ref**2))))*math.cos(wheel__C*math.atan(-wheel__E*(-math.atan(wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref))/(1 + (-wheel__E*(-math.atan(wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref)**2)
     _d5_wheel__mu = _d5_wheel__v_ref*wheel__C*wheel__D*(-wheel__E*(-wheel__B*wheel__v_s/wheel__v_ref**2 + wheel__B*wheel__v_s/(wheel__v_ref**2*(1 + wheel__B**2*wheel__v_s**2/wheel__v_ref**2))) - wheel__B*wheel__v_s/wheel__v_ref**2)*math.cos(wheel__C*math.atan(-wheel__E*(-math.atan(wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref))/(1 + (-wheel__E*(-math.atan(wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref)**2) + _d5_wheel__v_s*wheel__C*wheel__D*(wheel__B/wheel__v_ref - wheel__E*(wheel__B/wheel__v_ref - wheel__B/(wheel__v_ref*(1 + wheel__B**2*wheel__v_s**2/wheel__v_ref**2))))*math.cos(wheel__C*math.atan(-wheel__E*(-math.atan(wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref))/(1 + (-wheel__E*(-math.atan(wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref)**2)
-    wheel__tyre__n__e = wheel__F_z*wheel__b15__y__f*wheel__mu/wheel__v_s
-    _d0_wheel__tyre__n__e = _d0_wheel__F_z*wheel__b15__y__f*wheel__mu/wheel__v_s + _d0_wheel__mu*wheel__F_z*wheel__b15__y__f/wheel__v_s + _d0_wheel__steer_rot__y_x__out__f*wheel__F_z*wheel__mu/wheel__v_s - _d0_wheel__v_s*wheel__F_z*wheel__b15__y__f*wheel__mu/wheel__v_s**2
-    _d1_wheel__tyre__n__e = _d1_wheel__F_z*wheel__b15__y__f*wheel__mu/wheel__v_s + _d1_wheel__b15__y__f*wheel__F_z*wheel__mu/wheel__v_s + _d1_wheel__mu*wheel__F_z*wheel__b15__y__f/wheel__v_s - _d1_wheel__v_s*wheel__F_z*wheel__b15__y__f*wheel__mu/wheel__v_s**2
-    _d2_wheel__tyre__n__e = _d2_wheel__F_z*wheel__b15__y__f*wheel__mu/wheel__v_s + _d2_wheel__b15__y__f*wheel__F_z*wheel__mu/wheel__v_s + _d2_wheel__mu*wheel__F_z*wheel__b15__y__f/wheel__v_s - _d2_wheel__v_s*wheel__F_z*wheel__b15__y__f*wheel__mu/wheel__v_s**2
-    _d3_wheel__tyre__n__e = _d3_wheel__F_z*wheel__b15__y__f*wheel__mu/wheel__v_s
-    _d4_wheel__tyre__n__e = _d4_wheel__mu*wheel__F_z*wheel__b15__y__f/wheel__v_s - _d4_wheel__v_s*wheel__F_z*wheel__b15__y__f*wheel__mu/wheel__v_s**2
-    _d5_wheel__tyre__n__e = _d5_wheel__b15__y__f*wheel__F_z*wheel__mu/wheel__v_s + _d5_wheel__mu*wheel__F_z*wheel__b15__y__f/wheel__v_s - _d5_wheel__v_s*wheel__F_z*wheel__b15__y__f*wheel__mu/wheel__v_s**2
-    wheel__tyre__t__e = wheel__F_z*wheel__mu*(wheel__b15__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s
-    _d0_wheel__tyre__t__e = _d0_wheel__F_z*wheel__mu*(wheel__b15__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s + _d0_wheel__mu*wheel__F_z*(wheel__b15__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s + _d0_wheel__steer_rot__x_x__out__f*wheel__F_z*wheel__mu/wheel__v_s - _d0_wheel__v_s*wheel__F_z*wheel__mu*(wheel__b15__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s**2
-    _d1_wheel__tyre__t__e = _d1_wheel__F_z*wheel__mu*(wheel__b15__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s + _d1_wheel__b15__x__f*wheel__F_z*wheel__mu/wheel__v_s + _d1_wheel__mu*wheel__F_z*(wheel__b15__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s - _d1_wheel__v_s*wheel__F_z*wheel__mu*(wheel__b15__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s**2
-    _d2_wheel__tyre__t__e = _d2_wheel__F_z*wheel__mu*(wheel__b15__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s + _d2_wheel__b15__x__f*wheel__F_z*wheel__mu/wheel__v_s + _d2_wheel__mu*wheel__F_z*(wheel__b15__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s - _d2_wheel__v_s*wheel__F_z*wheel__mu*(wheel__b15__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s**2
-    _d3_wheel__tyre__t__e = _d3_wheel__F_z*wheel__mu*(wheel__b15__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s
-    _d4_wheel__tyre__t__e = _d4_wheel__mu*wheel__F_z*(wheel__b15__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s - _d4_wheel__spin__f*wheel__F_z*wheel__mu*wheel__r_w/wheel__v_s - _d4_wheel__v_s*wheel__F_z*wheel__mu*(wheel__b15__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s**2
-    _d5_wheel__tyre__t__e = _d5_wheel__b15__x__f*wheel__F_z*wheel__mu/wheel__v_s + _d5_wheel__mu*wheel__F_z*(wheel__b15__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s - _d5_wheel__v_s*wheel__F_z*wheel__mu*(wheel__b15__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s**2
+    wheel__tyre__n__e = wheel__F_z*wheel__b19__y__f*wheel__mu/wheel__v_s
+    _d0_wheel__tyre__n__e = _d0_wheel__F_z*wheel__b19__y__f*wheel__mu/wheel__v_s + _d0_wheel__mu*wheel__F_z*wheel__b19__y__f/wheel__v_s + _d0_wheel__steer_rot__y_x__out__f*wheel__F_z*wheel__mu/wheel__v_s - _d0_wheel__v_s*wheel__F_z*wheel__b19__y__f*wheel__mu/wheel__v_s**2
+    _d1_wheel__tyre__n__e = _d1_wheel__F_z*wheel__b19__y__f*wheel__mu/wheel__v_s + _d1_wheel__b19__y__f*wheel__F_z*wheel__mu/wheel__v_s + _d1_wheel__mu*wheel__F_z*wheel__b19__y__f/wheel__v_s - _d1_wheel__v_s*wheel__F_z*wheel__b19__y__f*wheel__mu/wheel__v_s**2
+    _d2_wheel__tyre__n__e = _d2_wheel__F_z*wheel__b19__y__f*wheel__mu/wheel__v_s + _d2_wheel__b19__y__f*wheel__F_z*wheel__mu/wheel__v_s + _d2_wheel__mu*wheel__F_z*wheel__b19__y__f/wheel__v_s - _d2_wheel__v_s*wheel__F_z*wheel__b19__y__f*wheel__mu/wheel__v_s**2
+    _d3_wheel__tyre__n__e = _d3_wheel__F_z*wheel__b19__y__f*wheel__mu/wheel__v_s
+    _d4_wheel__tyre__n__e = _d4_wheel__mu*wheel__F_z*wheel__b19__y__f/wheel__v_s - _d4_wheel__v_s*wheel__F_z*wheel__b19__y__f*wheel__mu/wheel__v_s**2
+    _d5_wheel__tyre__n__e = _d5_wheel__b19__y__f*wheel__F_z*wheel__mu/wheel__v_s + _d5_wheel__mu*wheel__F_z*wheel__b19__y__f/wheel__v_s - _d5_wheel__v_s*wheel__F_z*wheel__b19__y__f*wheel__mu/wheel__v_s**2
+    wheel__tyre__t__e = wheel__F_z*wheel__mu*(wheel__b19__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s
+    _d0_wheel__tyre__t__e = _d0_wheel__F_z*wheel__mu*(wheel__b19__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s + _d0_wheel__mu*wheel__F_z*(wheel__b19__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s + _d0_wheel__steer_rot__x_x__out__f*wheel__F_z*wheel__mu/wheel__v_s - _d0_wheel__v_s*wheel__F_z*wheel__mu*(wheel__b19__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s**2
+    _d1_wheel__tyre__t__e = _d1_wheel__F_z*wheel__mu*(wheel__b19__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s + _d1_wheel__b19__x__f*wheel__F_z*wheel__mu/wheel__v_s + _d1_wheel__mu*wheel__F_z*(wheel__b19__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s - _d1_wheel__v_s*wheel__F_z*wheel__mu*(wheel__b19__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s**2
+    _d2_wheel__tyre__t__e = _d2_wheel__F_z*wheel__mu*(wheel__b19__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s + _d2_wheel__b19__x__f*wheel__F_z*wheel__mu/wheel__v_s + _d2_wheel__mu*wheel__F_z*(wheel__b19__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s - _d2_wheel__v_s*wheel__F_z*wheel__mu*(wheel__b19__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s**2
+    _d3_wheel__tyre__t__e = _d3_wheel__F_z*wheel__mu*(wheel__b19__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s
+    _d4_wheel__tyre__t__e = _d4_wheel__mu*wheel__F_z*(wheel__b19__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s - _d4_wheel__spin__f*wheel__F_z*wheel__mu*wheel__r_w/wheel__v_s - _d4_wheel__v_s*wheel__F_z*wheel__mu*(wheel__b19__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s**2
+    _d5_wheel__tyre__t__e = _d5_wheel__b19__x__f*wheel__F_z*wheel__mu/wheel__v_s + _d5_wheel__mu*wheel__F_z*(wheel__b19__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s - _d5_wheel__v_s*wheel__F_z*wheel__mu*(wheel__b19__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s**2
     wheel__weight__e = -wheel__g*wheel__m_w
-    wheel__tyre__w__e = -wheel__F_z*wheel__mu*wheel__r_w*(wheel__b15__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s
-    _d0_wheel__tyre__w__e = -_d0_wheel__F_z*wheel__mu*wheel__r_w*(wheel__b15__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s - _d0_wheel__mu*wheel__F_z*wheel__r_w*(wheel__b15__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s - _d0_wheel__steer_rot__x_x__out__f*wheel__F_z*wheel__mu*wheel__r_w/wheel__v_s + _d0_wheel__v_s*wheel__F_z*wheel__mu*wheel__r_w*(wheel__b15__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s**2
-    _d1_wheel__tyre__w__e = -_d1_wheel__F_z*wheel__mu*wheel__r_w*(wheel__b15__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s - _d1_wheel__b15__x__f*wheel__F_z*wheel__mu*wheel__r_w/wheel__v_s - _d1_wheel__mu*wheel__F_z*wheel__r_w*(wheel__b15__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s + _d1_wheel__v_s*wheel__F_z*wheel__mu*wheel__r_w*(wheel__b15__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s**2
-    _d2_wheel__tyre__w__e = -_d2_wheel__F_z*wheel__mu*wheel__r_w*(wheel__b15__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s - _d2_wheel__b15__x__f*wheel__F_z*wheel__mu*wheel__r_w/wheel__v_s - _d2_wheel__mu*wheel__F_z*wheel__r_w*(wheel__b15__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s + _d2_wheel__v_s*wheel__F_z*wheel__mu*wheel__r_w*(wheel__b15__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s**2
-    _d3_wheel__tyre__w__e = -_d3_wheel__F_z*wheel__mu*wheel__r_w*(wheel__b15__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s
-    _d4_wheel__tyre__w__e = _d4_wheel__spin__f*wheel__F_z*wheel__mu*wheel__r_w**2/wheel__v_s - _d4_wheel__mu*wheel__F_z*wheel__r_w*(wheel__b15__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s + _d4_wheel__v_s*wheel__F_z*wheel__mu*wheel__r_w*(wheel__b15__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s**2
-    _d5_wheel__tyre__w__e = -_d5_wheel__b15__x__f*wheel__F_z*wheel__mu*wheel__r_w/wheel__v_s - _d5_wheel__mu*wheel__F_z*wheel__r_w*(wheel__b15__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s + _d5_wheel__v_s*wheel__F_z*wheel__mu*wheel__r_w*(wheel__b15__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s**2
+    wheel__tyre__w__e = -wheel__F_z*wheel__mu*wheel__r_w*(wheel__b19__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s
+    _d0_wheel__tyre__w__e = -_d0_wheel__F_z*wheel__mu*wheel__r_w*(wheel__b19__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s - _d0_wheel__mu*wheel__F_z*wheel__r_w*(wheel__b19__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s - _d0_wheel__steer_rot__x_x__out__f*wheel__F_z*wheel__mu*wheel__r_w/wheel__v_s + _d0_wheel__v_s*wheel__F_z*wheel__mu*wheel__r_w*(wheel__b19__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s**2
+    _d1_wheel__tyre__w__e = -_d1_wheel__F_z*wheel__mu*wheel__r_w*(wheel__b19__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s - _d1_wheel__b19__x__f*wheel__F_z*wheel__mu*wheel__r_w/wheel__v_s - _d1_wheel__mu*wheel__F_z*wheel__r_w*(wheel__b19__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s + _d1_wheel__v_s*wheel__F_z*wheel__mu*wheel__r_w*(wheel__b19__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s**2
+    _d2_wheel__tyre__w__e = -_d2_wheel__F_z*wheel__mu*wheel__r_w*(wheel__b19__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s - _d2_wheel__b19__x__f*wheel__F_z*wheel__mu*wheel__r_w/wheel__v_s - _d2_wheel__mu*wheel__F_z*wheel__r_w*(wheel__b19__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s + _d2_wheel__v_s*wheel__F_z*wheel__mu*wheel__r_w*(wheel__b19__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s**2
+    _d3_wheel__tyre__w__e = -_d3_wheel__F_z*wheel__mu*wheel__r_w*(wheel__b19__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s
+    _d4_wheel__tyre__w__e = _d4_wheel__spin__f*wheel__F_z*wheel__mu*wheel__r_w**2/wheel__v_s - _d4_wheel__mu*wheel__F_z*wheel__r_w*(wheel__b19__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s + _d4_wheel__v_s*wheel__F_z*wheel__mu*wheel__r_w*(wheel__b19__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s**2
+    _d5_wheel__tyre__w__e = -_d5_wheel__b19__x__f*wheel__F_z*wheel__mu*wheel__r_w/wheel__v_s - _d5_wheel__mu*wheel__F_z*wheel__r_w*(wheel__b19__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s + _d5_wheel__v_s*wheel__F_z*wheel__mu*wheel__r_w*(wheel__b19__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s**2
     _v = [
-        _d0_wheel__level__z_x__out__f*wheel__weight__e, _d0_wheel__level__z_x__out__f*wheel__tyre_d__e + _d0_wheel__steer_rot__x_x__out__f*wheel__tyre__t__e + _d0_wheel__steer_rot__y_x__out__f*wheel__tyre__n__e + _d0_wheel__tyre__n__e*wheel__b15__y__f + _d0_wheel__tyre__t__e*wheel__b15__x__f + _d0_wheel__tyre__w__e*wheel__spin__f + _d0_wheel__tyre_d__e*wheel__b9__z__f, _d1_wheel__level__z_y__out__f*wheel__weight__e, _d1_wheel__b15__x__f*wheel__tyre__t__e + _d1_wheel__b15__y__f*wheel__tyre__n__e + _d1_wheel__level__z_y__out__f*wheel__tyre_d__e + _d1_wheel__tyre__n__e*wheel__b15__y__f + _d1_wheel__tyre__t__e*wheel__b15__x__f + _d1_wheel__tyre__w__e*wheel__spin__f + _d1_wheel__tyre_d__e*wheel__b9__z__f, _d2_wheel__level__z_z__out__f*wheel__weight__e - F_load*_d0_wheel__M__x__f, _d2_wheel__b15__x__f*wheel__tyre__t__e + _d2_wheel__b15__y__f*wheel__tyre__n__e + _d2_wheel__level__z_z__out__f*wheel__tyre_d__e + _d2_wheel__tyre__n__e*wheel__b15__y__f + _d2_wheel__tyre__t__e*wheel__b15__x__f + _d2_wheel__tyre__w__e*wheel__spin__f + _d2_wheel__tyre_d__e*wheel__b9__z__f, _d3_wheel__tyre__n__e*wheel__b15__y__f + _d3_wheel__tyre__t__e*wheel__b15__x__f + _d3_wheel__tyre__w__e*wheel__spin__f, T_drive*_d4_wheel__spin__f,
-        _d4_wheel__spin__f*wheel__tyre__w__e + _d4_wheel__tyre__n__e*wheel__b15__y__f + _d4_wheel__tyre__t__e*wheel__b15__x__f + _d4_wheel__tyre__w__e*wheel__spin__f, _d5_wheel__b15__x__f*wheel__tyre__t__e + _d5_wheel__b15__y__f*wheel__tyre__n__e + _d5_wheel__tyre__n__e*wheel__b15__y__f + _d5_wheel__tyre__t__e*wheel__b15__x__f + _d5_wheel__tyre__w__e*wheel__spin__f,
+        _d0_wheel__level__z_x__out__f*wheel__weight__e, _d0_wheel__level__z_x__out__f*wheel__tyre_d__e + _d0_wheel__steer_rot__x_x__out__f*wheel__tyre__t__e + _d0_wheel__steer_rot__y_x__out__f*wheel__tyre__n__e + _d0_wheel__tyre__n__e*wheel__b19__y__f + _d0_wheel__tyre__t__e*wheel__b19__x__f + _d0_wheel__tyre__w__e*wheel__spin__f + _d0_wheel__tyre_d__e*wheel__b13__z__f, _d1_wheel__level__z_y__out__f*wheel__weight__e, _d1_wheel__b19__x__f*wheel__tyre__t__e + _d1_wheel__b19__y__f*wheel__tyre__n__e + _d1_wheel__level__z_y__out__f*wheel__tyre_d__e + _d1_wheel__tyre__n__e*wheel__b19__y__f + _d1_wheel__tyre__t__e*wheel__b19__x__f + _d1_wheel__tyre__w__e*wheel__spin__f + _d1_wheel__tyre_d__e*wheel__b13__z__f, _d2_wheel__level__z_z__out__f*wheel__weight__e - F_load*_d0_wheel__M__x__f, _d2_wheel__b19__x__f*wheel__tyre__t__e + _d2_wheel__b19__y__f*wheel__tyre__n__e + _d2_wheel__level__z_z__out__f*wheel__tyre_d__e + _d2_wheel__tyre__n__e*wheel__b19__y__f + _d2_wheel__tyre__t__e*wheel__b19__x__f + _d2_wheel__tyre__w__e*wheel__spin__f + _d2_wheel__tyre_d__e*wheel__b13__z__f, _d3_wheel__tyre__n__e*wheel__b19__y__f + _d3_wheel__tyre__t__e*wheel__b19__x__f + _d3_wheel__tyre__w__e*wheel__spin__f, T_drive*_d4_wheel__spin__f,
+        _d4_wheel__spin__f*wheel__tyre__w__e + _d4_wheel__tyre__n__e*wheel__b19__y__f + _d4_wheel__tyre__t__e*wheel__b19__x__f + _d4_wheel__tyre__w__e*wheel__spin__f, _d5_wheel__b19__x__f*wheel__tyre__t__e + _d5_wheel__b19__y__f*wheel__tyre__n__e + _d5_wheel__tyre__n__e*wheel__b19__y__f + _d5_wheel__tyre__t__e*wheel__b19__x__f + _d5_wheel__tyre__w__e*wheel__spin__f,
     ]
     return numpy.array(_v, dtype=float)
 
@@ -697,31 +705,31 @@ def audit_powers(t, x, u, p):
     wheel__level__x_x__out__f = wheel__M__x__f*math.cos(wheel__theta)
     wheel__level__x_y__out__f = wheel__M__y__f*math.sin(wheel__phi)*math.sin(wheel__theta)
     wheel__level__x_z__out__f = wheel__M__z__f*math.cos(wheel__phi)*math.sin(wheel__theta)
-    wheel__b9__x__f = wheel__level__x_x__out__f + wheel__level__x_y__out__f + wheel__level__x_z__out__f
-    wheel__steer_rot__y_x__out__f = -wheel__b9__x__f*math.sin(wheel__delta__x)
+    wheel__b13__x__f = wheel__level__x_x__out__f + wheel__level__x_y__out__f + wheel__level__x_z__out__f
+    wheel__steer_rot__y_x__out__f = -wheel__b13__x__f*math.sin(wheel__delta__x)
     wheel__level__y_y__out__f = wheel__M__y__f*math.cos(wheel__phi)
     wheel__level__y_z__out__f = -wheel__M__z__f*math.sin(wheel__phi)
-    wheel__b9__y__f = wheel__level__y_y__out__f + wheel__level__y_z__out__f
-    wheel__steer_rot__y_y__out__f = wheel__b9__y__f*math.cos(wheel__delta__x)
-    wheel__b15__y__f = wheel__steer_rot__y_x__out__f + wheel__steer_rot__y_y__out__f
+    wheel__b13__y__f = wheel__level__y_y__out__f + wheel__level__y_z__out__f
+    wheel__steer_rot__y_y__out__f = wheel__b13__y__f*math.cos(wheel__delta__x)
+    wheel__b19__y__f = wheel__steer_rot__y_x__out__f + wheel__steer_rot__y_y__out__f
     wheel__tyre_k__e = wheel__k_t*wheel__tyre_k__q
     wheel__level__z_x__out__f = -wheel__M__x__f*math.sin(wheel__theta)
     wheel__level__z_y__out__f = wheel__M__y__f*math.cos(wheel__theta)*math.sin(wheel__phi)
     wheel__level__z_z__out__f = wheel__M__z__f*math.cos(wheel__phi)*math.cos(wheel__theta)
-    wheel__b9__z__f = wheel__level__z_x__out__f + wheel__level__z_y__out__f + wheel__level__z_z__out__f
-    wheel__tyre_d__e = wheel__b9__z__f*wheel__d_t
+    wheel__b13__z__f = wheel__level__z_x__out__f + wheel__level__z_y__out__f + wheel__level__z_z__out__f
+    wheel__tyre_d__e = wheel__b13__z__f*wheel__d_t
     wheel__F_z = max(0, -wheel__tyre_d__e - wheel__tyre_k__e)
-    wheel__steer_rot__x_x__out__f = wheel__b9__x__f*math.cos(wheel__delta__x)
-    wheel__steer_rot__x_y__out__f = wheel__b9__y__f*math.sin(wheel__delta__x)
-    wheel__b15__x__f = wheel__steer_rot__x_x__out__f + wheel__steer_rot__x_y__out__f
-    wheel__v_s = math.sqrt(wheel__b15__y__f**2 + wheel__vs_eps**2 + (wheel__b15__x__f - wheel__r_w*wheel__spin__f)**2)
-    wheel__v_ref = max(wheel__b15__x__f, wheel__v_eps)
+    wheel__steer_rot__x_x__out__f = wheel__b13__x__f*math.cos(wheel__delta__x)
+    wheel__steer_rot__x_y__out__f = wheel__b13__y__f*math.sin(wheel__delta__x)
+    wheel__b19__x__f = wheel__steer_rot__x_x__out__f + wheel__steer_rot__x_y__out__f
+    wheel__v_s = math.sqrt(wheel__b19__y__f**2 + wheel__vs_eps**2 + (wheel__b19__x__f - wheel__r_w*wheel__spin__f)**2)
+    wheel__v_ref = max(wheel__b19__x__f, wheel__v_eps)
     wheel__mu = wheel__D*math.sin(wheel__C*math.atan(-wheel__E*(-math.atan(wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref) + wheel__B*wheel__v_s/wheel__v_ref))
-    wheel__tyre__n__e = wheel__F_z*wheel__b15__y__f*wheel__mu/wheel__v_s
-    wheel__tyre__t__e = wheel__F_z*wheel__mu*(wheel__b15__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s
+    wheel__tyre__n__e = wheel__F_z*wheel__b19__y__f*wheel__mu/wheel__v_s
+    wheel__tyre__t__e = wheel__F_z*wheel__mu*(wheel__b19__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s
     wheel__weight__e = -wheel__g*wheel__m_w
-    wheel__tyre__w__e = -wheel__F_z*wheel__mu*wheel__r_w*(wheel__b15__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s
-    return (T_drive*wheel__spin__f + wheel__b9__z__f*wheel__weight__e - F_load*wheel__M__z__f, wheel__b15__x__f*wheel__tyre__t__e + wheel__b15__y__f*wheel__tyre__n__e + wheel__b9__z__f*wheel__tyre_d__e + wheel__spin__f*wheel__tyre__w__e)
+    wheel__tyre__w__e = -wheel__F_z*wheel__mu*wheel__r_w*(wheel__b19__x__f - wheel__r_w*wheel__spin__f)/wheel__v_s
+    return (T_drive*wheel__spin__f + wheel__b13__z__f*wheel__weight__e - F_load*wheel__M__z__f, wheel__b13__z__f*wheel__tyre_d__e + wheel__b19__x__f*wheel__tyre__t__e + wheel__b19__y__f*wheel__tyre__n__e + wheel__spin__f*wheel__tyre__w__e)
 
 
 
