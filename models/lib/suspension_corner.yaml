@@ -17,6 +17,8 @@
 #           flow = corner velocity, effort = suspension force along +x, +y, +z as the
 #           body pushes on it (the force on the body is −effort).
 #   wheel — connect the wheel centre (or a ground flow source): `susp_fl.wheel -> wheel.hub`.
+#   travel — optional (may stay unconnected): the relative velocity body − wheel, for an
+#           anti-roll bar on `.z` (its force then adds to the spring's; F_z leaves it out).
 # Spring states K.x.q, K.y.q, K.z.q: extension of the corner (body relative to wheel),
 # 0 at the unloaded length; K.z.q < 0 is compression.
 # Signals F_x, F_y, F_z: the force the corner puts on the body (body axes); F_z > 0 holds

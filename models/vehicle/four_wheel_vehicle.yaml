@@ -46,7 +46,7 @@
 # front B = 7 (13.3 F_z per radian): the front axle is less stiff per unit load, which
 # makes the car understeer, as production cars are set up (Gillespie, Fundamentals of
 # Vehicle Dynamics, SAE 1992, ch. 6). Linear understeer gradient
-#   K_us = (m_t/L)(b/C_af − a/C_ar)    (C_a per axle, loads incl. the wheels; about 2.2e-3 rad/(m/s²)).
+#   K_us = (m_t/L)(b/C_af − a/C_ar)    (C_a per axle, loads incl. the wheels) = (1/13.3 − 1/19)/g = 2.30e-3 rad/(m/s²).
 bgc: 1
 model: four_wheel_vehicle
 description: "Four-wheel vehicle: 6-DOF body, four suspension corners, four 6-DOF wheels with magic-formula tyres, Ackermann steering, rear drive through an open differential with a PI speed controller"

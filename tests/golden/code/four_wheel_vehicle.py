@@ -166,7 +166,7 @@ import math
 import numpy
 
 MODEL = 'four_wheel_vehicle'
-MODEL_SHA256 = 'a884f1190bb5f68dd419f8f04206f405e2f1989a5aca4ea0c404c44d40ac6c28'
+MODEL_SHA256 = 'e8885a990e2bf272079f2e8a9d2ae6f1bc52932111de2b3b46f369c1d2df9f2a'
 BGC_VERSION = '0.1.0'
 CODEGEN_VERSION = 2
 STATES = ('bar_f.q', 'body.P.x.p', 'body.P.y.p', 'body.P.z.p', 'body.H.x.p', 'body.H.y.p', 'body.H.z.p', 'susp_fl.K.x.q', 'susp_fl.K.y.q', 'susp_fl.K.z.q', 'susp_fr.K.x.q', 'susp_fr.K.y.q', 'susp_fr.K.z.q', 'susp_rl.K.x.q', 'susp_rl.K.y.q', 'susp_rl.K.z.q', 'susp_rr.K.x.q', 'susp_rr.K.y.q', 'susp_rr.K.z.q', 'wheel_fl.M.x.p', 'wheel_fl.M.y.p', 'wheel_fl.M.z.p', 'wheel_fl.tyre_k.q', 'wheel_fl.spin.p', 'wheel_fr.M.x.p', 'wheel_fr.M.y.p', 'wheel_fr.M.z.p', 'wheel_fr.tyre_k.q', 'wheel_fr.spin.p', 'wheel_rl.M.x.p', 'wheel_rl.M.y.p', 'wheel_rl.M.z.p', 'wheel_rl.tyre_k.q', 'wheel_rl.spin.p', 'wheel_rr.M.x.p', 'wheel_rr.M.y.p', 'wheel_rr.M.z.p', 'wheel_rr.tyre_k.q', 'wheel_rr.spin.p', 'steer.handwheel.p', 'speed_ctrl.i', 'speed_ctrl.d', 'body.phi.x', 'body.theta.x', 'body.psi.x', 'body.pos_x.x', 'body.pos_y.x', 'body.pos_z.x', 'wheel_fl.delta.x', 'wheel_fr.delta.x', 'wheel_rl.delta.x', 'wheel_rr.delta.x', 'steer.theta_st.x', 'steer.theta_l.x', 'steer.theta_r.x')
