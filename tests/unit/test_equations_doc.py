@@ -25,7 +25,10 @@ IDS = [f.relative_to(MODELS).as_posix() for f in MODEL_FILES]
 # derivative-causality elimination is printed unsimplified (~37 000 characters a line).
 # Known, not hidden: strict xfails, so a fix shows; readable LaTeX (intermediate symbols,
 # line breaks) is the open work that removes them.
-TOO_WIDE_FOR_TEX = {"driveline/psd_rig.yaml"}
+# The 6-DOF wheel's composite-slip tyre law, written out in the states (level and steer
+# rotations of the hub momenta inside the magic formula), is one line wider than TeX's
+# largest dimension.
+TOO_WIDE_FOR_TEX = {"driveline/psd_rig.yaml", "vehicle/four_wheel_vehicle.yaml", "vehicle/wheel_6dof_on_road.yaml"}
 # Models whose printed laws of the gas-convection field (models/lib/gas_convection.yaml,
 # its signals written out in every flow) make one line longer than TeX's input buffer
 # (200 000 characters): the same open work.
