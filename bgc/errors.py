@@ -145,6 +145,7 @@ CODES: dict[str, str] = {
     "BGC404": "law cannot be inverted for the assigned causality",
     "BGC405": "structural controllability",
     "BGC406": "structural observability",
+    "BGC407": "modulated storage: its stored energy changes with its modulus (own energy-audit term)",
     "BGC501": "model not supported by the equation pass yet",
     "BGC701": "submodel not found",
     "BGC702": "submodel contains itself (or instances nested too deeply)",

@@ -250,6 +250,10 @@ class EquationSet:
     discrete_initial: tuple[float, ...] = ()
     controllers: tuple[Controller, ...] = ()
     events: tuple[Event, ...] = ()                   # the model's events and those of relay blocks
+    transfers: tuple[str, ...] = ()                  # entries of `dissipated` that bridge into a pseudo part
+    pseudo_elements: tuple[str, ...] = ()            # elements wholly in pseudo parts (left out of the audit)
+    modulated: tuple[str, ...] = ()                  # storages whose energy depends on t, inputs or other states
+    pseudo_fed: tuple[str, ...] = ()                 # sources of the true part driven by pseudo-part variables
 
 
 @dataclass(frozen=True)

@@ -6,6 +6,7 @@ import difflib
 
 import numpy as np
 
+from .audit_terms import modulation_energy, transfer_energy
 from .errors import Diagnostic, error
 
 GROUPS = ("states", "efforts", "flows", "bonds", "powers", "energies", "inputs", "sensors", "discrete", "signals",
@@ -46,6 +47,10 @@ def available(mod) -> dict[str, list[str]]:
     groups["signals"] = [n for n in mod.SIGNALS if _is_block_output(n, bonds, mod.ELEMENT_KINDS)]
     if groups["energies"] or groups["powers"]:
         groups["energies"] += ["audit.stored", "audit.supplied", "audit.dissipated", "audit.residual"]
+        if getattr(mod, "AUDIT_TRANSFERS", ()) or getattr(mod, "AUDIT_FED", ()):
+            groups["energies"].insert(-1, "audit.to_pseudo")
+        if getattr(mod, "AUDIT_MODULATED", ()):
+            groups["energies"].insert(-1, "audit.modulation")
         if getattr(mod, "EVENTS", ()):
             groups["energies"].insert(-1, "audit.reset")
     return groups
@@ -86,7 +91,10 @@ def build_signals(prep, outcome, audit: bool, hybrid=None):
     p = prep.params
     values = mod.signals(T, X, U, p) if len(T) else {k: np.zeros(0) for k in mod.SIGNALS}
     energies = mod.energies(T, X, U, p) if len(T) else {k: np.zeros(0) for k in mod.ENERGIES}
-    powers = mod.powers(T, X, U, p) if len(T) and any(n.startswith("power.") for n in prep.record) else {
+    transfers, modulated = getattr(mod, "AUDIT_TRANSFERS", ()), getattr(mod, "AUDIT_MODULATED", ())
+    transfers_any = transfers or getattr(mod, "AUDIT_FED", ())
+    powers = mod.powers(T, X, U, p) if len(T) and (any(n.startswith("power.") for n in prep.record) or (
+        audit and transfers_any)) else {
         k: np.zeros(0) for k in (*mod.SOURCES, *mod.DISSIPATORS)}
     in_units = dict(zip(mod.INPUTS, mod.INPUT_UNITS))
     units = getattr(mod, "UNITS", {})
@@ -137,22 +145,44 @@ def build_signals(prep, outcome, audit: bool, hybrid=None):
         reset = np.zeros_like(T)
         for e, j in zip(fired, jumps):
             reset[T > e.t] += j
-        residual = (stored - stored[0]) - (supplied - dissipated) - reset
-        for name, v, desc in (("audit.stored", stored, "total stored energy"),
-                              ("audit.supplied", supplied, "energy supplied by all sources since start"),
-                              ("audit.dissipated", dissipated, "energy dissipated by all R elements since start"),
+        # the quadrature's "dissipated" integral holds the power into pseudo parts too: split it
+        # (the split on the output grid, the sum exact to the solver's tolerance)
+        fed = getattr(mod, "AUDIT_FED", ())
+        to_pseudo = transfer_energy(T, powers, transfers, fed)
+        bridged = transfer_energy(T, powers, transfers)
+        dissipated = dissipated - bridged
+        supplied = supplied - (bridged - to_pseudo)  # the fed sources' energy comes from pseudo parts
+        modulation = modulation_energy(mod, T, X, U, p, modulated)
+        residual = (stored - stored[0]) - (supplied - dissipated - to_pseudo) - reset - modulation
+        for name, v, desc in (("audit.stored", stored, "total stored energy of the true part"),
+                              ("audit.supplied", supplied, "energy supplied by the sources of the true part since start (not "
+                               "those that pseudo variables drive: counted in audit.to_pseudo)"),
+                              ("audit.dissipated", dissipated,
+                               "energy dissipated by the R elements of the true part since start"),
+                              ("audit.to_pseudo", to_pseudo,
+                               "energy that left the true part into pseudo parts since start (negative: "
+                               "delivered by them)"),
+                              ("audit.modulation", modulation,
+                               "stored energy gained by modulated storages through their moduli since start "
+                               "(supplied by no port: such a storage does not conserve energy)"),
                               ("audit.reset", reset, "stored energy changed by event resets since start"),
                               ("audit.residual", residual,
-                               "energy balance residual: ΔE_stored − (W_supplied − W_dissipated) − ΔE_resets")):
+                               "energy balance residual: ΔE_stored − (W_supplied − W_dissipated − W_to_pseudo) "
+                               "− ΔE_resets − ΔE_modulation")):
             if name in prep.record:
                 out.append(Signal(name, np.asarray(v, float).copy(), "J", desc, "audit"))
         # scale: the energy that moved, so that a conservative exchange between storages counts
         moved = sum(float(np.max(np.abs(e - e[0]))) for e in energies.values()) if energies else 0.0
         scale = max(abs(supplied[-1]), abs(dissipated[-1]), abs(stored[-1] - stored[0]), moved,
-                    float(np.sum(np.abs(jumps))) if len(jumps) else 0.0, 1e-300)
+                    float(np.sum(np.abs(jumps))) if len(jumps) else 0.0, abs(to_pseudo[-1]), abs(modulation[-1]),
+                    1e-300)
         balance = {"stored_change": float(stored[-1] - stored[0]), "supplied": float(supplied[-1]),
                    "dissipated": float(dissipated[-1]), "reset": float(reset[-1]), "residual": float(residual[-1]),
                    "relative_residual": float(abs(residual[-1]) / scale)}
+        if transfers_any or getattr(mod, "AUDIT_PSEUDO", ()):
+            balance["to_pseudo"] = float(to_pseudo[-1])
+        if modulated:
+            balance["modulation"] = float(modulation[-1])
     return out, balance, events
 
 

@@ -23,6 +23,7 @@ import numpy as np
 from scipy import integrate
 
 from . import __version__
+from .audit_terms import audit_provenance
 from .errors import Diagnostic, ModelError, Severity, SimulationError, UsageError, error
 from .inputs import InputSignal, make_signal
 from .scenario import ScenarioFile, grid_points, grid_problem, load_scenario
@@ -882,6 +883,8 @@ def run_prepared(prep: Prepared, progress=None, timeout: float | None = None, in
     if audit_wanted and not audit:
         prov["audit"] = "skipped: the audit powers are not finite at the initial state (e.g. a reaction " \
                         "whose product starts at zero); no energy balance"
+    if audit:
+        prov.update(audit_provenance(mod))
     units = dict(zip(mod.PARAMETERS, mod.PARAMETER_UNITS))
     result = SimulationResult(
         time=outcome.t.copy(), signals=signals,

@@ -65,9 +65,18 @@ def simulate(
         b = result.energy_balance
         if b:
             resets = f", event resets {b['reset']:.6g} J" if b.get("reset") else ""
+            pseudo = f", to pseudo parts {b['to_pseudo']:.6g} J" if "to_pseudo" in b else ""
+            modulation = f", modulation {b['modulation']:.6g} J" if "modulation" in b else ""
             print(f"energy balance: stored change {b['stored_change']:.6g} J, supplied {b['supplied']:.6g} J, "
-                  f"dissipated {b['dissipated']:.6g} J{resets}, residual {b['residual']:.3g} J "
+                  f"dissipated {b['dissipated']:.6g} J{pseudo}{modulation}{resets}, residual {b['residual']:.3g} J "
                   f"(relative {b['relative_residual']:.2g})")
+            if "to_pseudo" in b:
+                n = len(prov.get("audit_pseudo_elements", "").split(", ")) if prov.get("audit_pseudo_elements") else 0
+                print(f"  pseudo parts ({n} elements; effort·flow is not power there) are not balanced; the true "
+                      f"part exchanges power with them through {', '.join(x for x in (prov.get('audit_to_pseudo'), prov.get('audit_from_pseudo')) if x)}")
+            if "modulation" in b:
+                print(f"  modulated storages (energy changed by their moduli, supplied by no port): "
+                      f"{prov.get('audit_modulated', '')}")
 
 
 def _run(sim, prep, quiet: bool, timeout, backend: str = "python"):

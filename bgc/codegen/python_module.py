@@ -492,6 +492,16 @@ def generate_module(se: StateEquations, model_sha256: str = "", source_file: str
     out.append(f"ENERGIES = {tuple(n for n, _ in eqs.energies)!r}")
     out.append(f"SOURCES = {tuple(n for n, _ in eqs.supplied)!r}")
     out.append(f"DISSIPATORS = {tuple(n for n, _ in eqs.dissipated)!r}")
+    # audit terms other than storage, supply and dissipation (only where the model has them):
+    # power leaving the true bond graph into pseudo parts, and modulated storages
+    if eqs.transfers:
+        out.append(f"AUDIT_TRANSFERS = {tuple(eqs.transfers)!r}")
+    if eqs.pseudo_fed:
+        out.append(f"AUDIT_FED = {tuple(eqs.pseudo_fed)!r}")
+    if eqs.pseudo_elements:
+        out.append(f"AUDIT_PSEUDO = {tuple(eqs.pseudo_elements)!r}")
+    if eqs.modulated:
+        out.append(f"AUDIT_MODULATED = {tuple(eqs.modulated)!r}")
     out += ["", ""]
     out.append("def energies(t, _X, _U, p):")
     out.append('    """Stored energy of each integral C and I element: dict name -> array (m,)."""')

@@ -220,6 +220,67 @@ def pseudo_bonds(g) -> set[int]:
     return out
 
 
+def _pseudo_fed_sources(supplied, targets, pseudo_vars) -> tuple[str, ...]:
+    """Sources of the true part whose power is set by variables of a pseudo part (a modulated
+    source passing the gas's heat into a true thermal network): the energy they supply comes
+    from the pseudo part, and the audit counts it as a transfer from there."""
+    if not pseudo_vars:
+        return ()
+    memo: dict = {}
+
+    def reads_pseudo(v) -> bool:
+        if v in pseudo_vars:
+            return True
+        if v in memo:
+            return memo[v]
+        memo[v] = False  # cycles (algebraic loops) do not make a variable pseudo by themselves
+        a = targets.get(v)
+        memo[v] = a is not None and any(reads_pseudo(w) for w in a.expr.free_symbols)
+        return memo[v]
+
+    return tuple(name for name, power in supplied if any(reads_pseudo(v) for v in power.free_symbols))
+
+
+def _modulated_storages(g, energies, targets, states, discrete, derivative, diags) -> tuple[str, ...]:
+    """Storages whose stored energy depends on time, an input or discrete variable, or another
+    element's state (through any chain of assignments): a modulated C or I. Changing its modulus
+    changes its energy with no power through a port (½ k̇ q² for a C), so the energy audit
+    reports that change as its own term (audit.modulation); each gets a BGC407 warning."""
+    owner = {s: o for s, _, o in states}
+    moving_roots = {sym(i.name) for i in g.inputs} | {s for s, _ in discrete} | {TIME}
+    memo: dict = {}
+
+    def moving(v, own: str) -> bool:
+        # a variable of parameters only is fixed; memoised per symbol (own states are the
+        # element's own and do not modulate it, so they are not memoised as moving)
+        if v in moving_roots:
+            return True
+        if v in owner:
+            return owner[v] != own
+        if v in memo:
+            return memo[v]
+        memo[v] = False  # a cycle (an algebraic loop) does not make a variable moving by itself
+        a = targets.get(v)
+        memo[v] = a is not None and any(moving(w, "") for w in a.expr.free_symbols)
+        return memo[v]
+
+    names = []
+    for name, e in energies:
+        el = g.element(name)
+        if name in derivative:  # its energy reads its port variable, not a modulus
+            continue
+        moduli = sorted(str(v) for v in e.free_symbols if not str(v).startswith(name + ".") and moving(v, name))
+        if not moduli:
+            continue
+        names.append(name)
+        diags.append(warning(
+            "BGC407", f"{el.kind} '{name}': its stored energy depends on {', '.join(moduli)} (a modulated "
+            f"storage): changing the modulus changes the stored energy with no power through a port "
+            f"(for a C, ½ k̇ q²); the energy audit reports that change as its own term, audit.modulation",
+            el.span, subject=name))
+    return tuple(names)
+
+
 def derive_equations(causal: CausalGraph, tidy: bool = True) -> tuple[EquationSet | None, list[Diagnostic]]:
     g = causal.graph
     diags: list[Diagnostic] = []
@@ -227,6 +288,9 @@ def derive_equations(causal: CausalGraph, tidy: bool = True) -> tuple[EquationSe
     raw: list[Assignment] = []
     states: list = []
     energies, supplied, dissipated = [], [], []
+    transfers: list[str] = []
+    pseudo_elements: list[str] = []
+    pseudo_vars: set = set()
     for el in g.elements:
         kind = REGISTRY[el.kind]
         ctx = _Context(causal, el, raw, states)
@@ -257,6 +321,9 @@ def derive_equations(causal: CausalGraph, tidy: bool = True) -> tuple[EquationSe
                 raw.append(Assignment(xe, be, b.name))
                 raw.append(Assignment(bf, p.sign * xf, b.name))
         n_pseudo = sum(1 for p in el.ports if p.bond in pseudo)
+        for p in el.ports:
+            if p.bond in pseudo:
+                pseudo_vars.update((ctx.e(p.name), ctx.f(p.name)))
         if n_pseudo:
             if n_pseudo < len(el.ports):
                 # a bridge from the true part into a pseudo part (an RS into a thermal network):
@@ -265,6 +332,9 @@ def derive_equations(causal: CausalGraph, tidy: bool = True) -> tuple[EquationSe
                                 * (1 if _port_direction(kind, p.name) == "in" else -1)
                                 for p in el.ports if p.bond not in pseudo])
                 dissipated.append((el.name, lost))
+                transfers.append(el.name)
+            else:
+                pseudo_elements.append(el.name)
             continue
         if kind.role == "storage" and kind.energy is not None:
             try:
@@ -313,6 +383,8 @@ def derive_equations(causal: CausalGraph, tidy: bool = True) -> tuple[EquationSe
         targets[a.target] = a
     if any(d.is_error for d in diags):
         return None, diags
+    modulated = _modulated_storages(g, energies, targets, states, discrete, causal.derivative, diags)
+    fed = _pseudo_fed_sources(supplied, targets, pseudo_vars)
     state_syms = {s for s, _, _ in states}
     position = {t: i for i, t in enumerate(targets)}
     edges = {t: _deps(a.expr, targets, position) for t, a in targets.items()}
@@ -367,7 +439,8 @@ def derive_equations(causal: CausalGraph, tidy: bool = True) -> tuple[EquationSe
                         tuple(loops), tuple(o for _, _, o in states), tuple(energies), tuple(supplied),
                         tuple(dissipated), causal.derivative, tuple(d for d, _ in discrete),
                         tuple(initial.get(s, 0.0) for s, _, _ in states), tuple(tables),
-                        tuple(v for _, v in discrete), tuple(g.controllers), tuple(events))
+                        tuple(v for _, v in discrete), tuple(g.controllers), tuple(events),
+                        tuple(transfers), tuple(pseudo_elements), modulated, fed)
     return eqset, diags
 
 

@@ -43,7 +43,7 @@ description: >
 # energy ports are declared pseudo (and with them every bond joined to them
 # by the junctions 0_m, 1_i, 1_o, 0_E). −P·V̇ is true power, so the volume
 # bond stays a true bond: the work the piston source supplies leaves the
-# true bond graph through the chamber (the energy audit counts it as lost)
+# true bond graph through the chamber (the energy audit reports it as audit.to_pseudo)
 # and enters the energy port as the modulated flow source `work`, Ė = −P V̇
 # (Eq. 6.35). This is the "additional source" that keeps a pseudo bond graph
 # energetically consistent (§1.8.1).

@@ -328,6 +328,8 @@ def signals(t, _X, _U, p):
 ENERGIES = ('tyre', 'axle', 'body')
 SOURCES = ('road', 'weight_u', 'weight_s', 'payload')
 DISSIPATORS = ('chamber_1', 'chamber_2')
+AUDIT_TRANSFERS = ('chamber_1', 'chamber_2')
+AUDIT_PSEUDO = ('valve_p', 'valve_e', 'valve_r', 'accumulator')
 
 
 def energies(t, _X, _U, p):

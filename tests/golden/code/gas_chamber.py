@@ -38,7 +38,7 @@ import math
 import numpy
 
 MODEL = 'gas_chamber'
-MODEL_SHA256 = '4cbaff66ae79f87b2b23bc8a5a116d620ee59e514a9bae5a68f00ca86da39b18'
+MODEL_SHA256 = 'ab2e3a9b2e9d2da4d5b4392c718f5008e993959496f55dc6f57ad6cff7eb9047'
 BGC_VERSION = '0.1.0'
 CODEGEN_VERSION = 2
 STATES = ('chamber.m.q', 'chamber.V.q', 'chamber.E.q')
@@ -217,6 +217,8 @@ def signals(t, _X, _U, p):
 ENERGIES = ()
 SOURCES = ('piston',)
 DISSIPATORS = ('chamber',)
+AUDIT_TRANSFERS = ('chamber',)
+AUDIT_PSEUDO = ('atm_i', 'valve_i', 'valve_o', 'atm_o', 'work', 'enthalpy_i', 'enthalpy_o')
 
 
 def energies(t, _X, _U, p):

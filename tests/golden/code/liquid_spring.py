@@ -201,6 +201,8 @@ def signals(t, _X, _U, p):
 ENERGIES = ()
 SOURCES = ('rod',)
 DISSIPATORS = ('chamber_1', 'chamber_2')
+AUDIT_TRANSFERS = ('chamber_1', 'chamber_2')
+AUDIT_PSEUDO = ('orifice',)
 
 
 def energies(t, _X, _U, p):

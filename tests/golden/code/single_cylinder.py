@@ -365,6 +365,9 @@ def signals(t, _X, _U, p):
 ENERGIES = ('flywheel', 'block')
 SOURCES = ('load', 'cooling', 'cyl.crankcase', 'cyl.heat_in')
 DISSIPATORS = ('bearing', 'cyl.chamber')
+AUDIT_TRANSFERS = ('cyl.chamber',)
+AUDIT_FED = ('cyl.heat_in',)
+AUDIT_PSEUDO = ('cyl.intake', 'cyl.port_i', 'cyl.port_o', 'cyl.exhaust', 'cyl.work', 'cyl.enthalpy_i', 'cyl.enthalpy_o', 'cyl.combustion', 'cyl.to_block')
 
 
 def energies(t, _X, _U, p):
