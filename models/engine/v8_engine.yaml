@@ -31,14 +31,22 @@
 # drops from the start-up value alpha_start to the regulated throttle·alpha_max.
 #
 # Clutch (§1.11). The clutch's torsional stiffness and damping K_c, R_c scale with
-# the pedal setting `clutch` (0: unclutched, 1: clutched; in between: partially), as a
-# C and an R whose laws use it. A C whose stiffness changed while loaded would not
-# conserve energy (its energy ½ k q² jumps with k). The pedal is a parameter, constant
-# during a run: a C law that uses an input compiles, but the generated energy
-# function does not bind inputs (NameError at the end of the run), so a pedal moving
-# in time waits for that fix. In the start-up scenario the clutch stays disengaged
-# (clutch = 0) and the driveline at rest.
-#
+# the clutch pedal, the input `clutch` (0: unclutched, 1: clutched; in between:
+# partially), as a modulated C and R whose laws read it: a scenario moves the pedal
+# within a run (a `table` input; models/engine/v8_clutch.yaml). The spring's
+# displacement is the clutch's wind-up, the integral of the slip ω − ω_g; while the
+# clutch is open it would collect the whole slip angle, so the event `clutch_touch`
+# zeroes it when the pedal starts to engage (plates touching untwisted; the event's
+# energy jump is in audit.reset, ½ K_c·clutch·q² at that instant, nearly nothing).
+# A modulated C does not conserve energy: its energy ½ K_c·clutch·q² changes with the
+# pedal at a fixed wind-up, a power ½ K_c (d clutch/dt) q² that no port supplies or
+# absorbs. bgc says so when it compiles the model (warning BGC407 naming
+# clutch_spring) and the energy audit reports it as its own term, audit.modulation.
+# (The modulated R is no such problem: its power R_c·clutch·slip² is dissipation.)
+# With the pedal partly down the torque is K_c·clutch·(wind-up) + R_c·clutch·slip,
+# the chapter's crude partial clutch: a stiff, damped link whose stiffness follows
+# the pedal, not a friction clutch with a slip limit (the driveline models refine it).
+
 # Gearbox and differential are ideal transformers (a simple gearbox: the driveline
 # models refine it), speed out = speed in / ratio.
 #
@@ -54,6 +62,8 @@ description: >
   eight library cylinders 45° apart on one crankshaft with flywheel, starter,
   shared engine block, clutch (pedal-modulated C and R), gearbox, propeller shaft,
   differential and vehicle inertia.
+inputs:
+  clutch:  {unit: "1", default: 0, description: "clutch pedal: 0 unclutched (disengaged), 1 clutched, in between partially (§1.12: disengaged at start-up)"}
 parameters:
   J_fw:    {value: 0.4, unit: kg*m^2, description: "flywheel and crankshaft moment of inertia (J_fw of Fig. 6.23)",
             source: "estimate: flywheel of a 4-litre V8 with its crankshaft; chosen for this example"}
@@ -74,8 +84,6 @@ parameters:
   lam_ba:  {value: 160.0, unit: W/K, description: "block-to-air heat transfer coefficient (8 × 20 W/K, Eq. 6.37)",
             source: "as models/engine/single_cylinder.yaml; chosen for this example"}
   T_0:     {value: 288.15, unit: K, description: "ambient temperature", source: "ISO 2533 standard atmosphere, sea level"}
-  clutch:  {value: 0.0, unit: "1", description: "clutch pedal: 0 unclutched (disengaged), 1 clutched, in between partially",
-            source: "chapter §1.12: the engine disengaged from the driveline"}
   K_c:     {value: 5000.0, unit: N*m/rad, description: "torsional stiffness of the engaged clutch (K_c of Fig. 6.23)",
             source: "order of clutch-damper spring rates, 10-30 N m/deg (Gillespie, Fundamentals of Vehicle Dynamics; chosen for this example)"}
   R_c:     {value: 5.0, unit: N*m*s/rad, description: "torsional damping of the engaged clutch (R_c of Fig. 6.23)", source: "chosen for this example"}
@@ -97,9 +105,13 @@ signals:
                   expr: "-(cyl1.crank.in.e + cyl2.crank.in.e + cyl3.crank.in.e + cyl4.crank.in.e + cyl5.crank.in.e + cyl6.crank.in.e + cyl7.crank.in.e + cyl8.crank.in.e)",
                   description: "torque of the eight cylinders on the crankshaft [N m]"}
   rpm: {type: function, expr: "flywheel.f*30/pi", description: "crank speed [rpm]"}
+  clutch_torque: {type: function, expr: "clutch_spring.e + clutch_damper.e",
+                  description: "torque the clutch transmits to the gearbox input [N m]"}
 events:
   starter_off: {when: "flywheel.q - 2*pi*n_start", direction: rising, set: {starter_on: 0},
                 description: "after the first three engine cycles: starter off, fuel regulated"}
+  clutch_touch: {when: "clutch - 1e-6", direction: rising, set: {clutch_spring.q: 0},
+                 description: "the pedal starts to engage the clutch: the plates touch untwisted (wind-up zeroed)"}
 instances:
   cyl1: {model: ../lib/engine_cylinder.yaml, parameters: {phase: 0.000000000}, inputs: {theta: flywheel.q, alpha: alpha_cmd},
           description: "cylinder 1: at 0° from its TDC at the start"}

@@ -6,7 +6,7 @@ bgc: 1
 scenario: v8_start
 model: v8_engine.yaml
 description: V8 start-up at 30 % throttle, driveline disengaged.
-parameters: {clutch: 0}
+inputs: {clutch: 0}
 time: {end: 2.0, dt: 1.0e-4}
 solver: {method: Radau, rtol: 1.0e-6, atol: 1.0e-8}
 record: [states, efforts, flows, powers, energies, signals, inputs]
