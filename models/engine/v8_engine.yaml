@@ -47,6 +47,23 @@
 # the chapter's crude partial clutch: a stiff, damped link whose stiffness follows
 # the pedal, not a friction clutch with a slip limit (the driveline models refine it).
 
+# Peak pressure at no load (the chapter's Figs. 6.24-6.25: "only about 40 bars because
+# the engine is running unloaded"). In v8_start (30 % throttle, no load) cylinder 1's
+# peak is 41 bar at 266 rad/s (0.34 s), then falls as the unloaded engine speeds up:
+# 35.5 bar at 315 rad/s, 29.7 at 405, 26.9 at 525 rad/s (the last revolution at 2 s).
+# The cause is the charge, not the intake pressure: the ports' open interval is fixed in
+# crank angle and their flow is near choked, so the charge taken in per revolution falls
+# about as 1/ω (0.82 g at 266 rad/s, 0.38 g at 525 rad/s), and with it the fuel (the
+# throttle sets the fuel-air ratio, §1.8.3, not the air) and the heat released per
+# cycle. The 1.5-bar scavenge supply (the cylinder's header) raises the charge; at P_0
+# the engine barely overcomes its friction. So ~27 bar is what this engine gives at the
+# speed where it settles unloaded (about 5000 rpm, high for an idle because only the
+# fuel-air ratio is throttled), of the order of part-load peak pressures of SI engines;
+# the chapter's steady speed is not given (its figures and Table 6.1 are lost). Not a
+# modelling error, so not changed: a load (clutch engaged, road resistance) or a speed
+# governor on the fuel holds the engine at a lower speed, where the charge and the peak
+# are higher (tests/validation/test_engine_v8.py checks the trend on the run-up).
+#
 # Gearbox and differential are ideal transformers (a simple gearbox: the driveline
 # models refine it), speed out = speed in / ratio.
 #

@@ -53,7 +53,11 @@
 # Cycle: two-stroke. The chapter shows a two-stroke valve timing diagram
 # (Fig. 6.12) and fires eight cylinders at 45° crank intervals (§1.11): 8 × 45° = 360°,
 # one firing per cylinder per revolution, i.e. a two-stroke cycle. A four-stroke
-# cycle would need a 720° cam phase and other timings (not built here).
+# cycle would need a 720° cam phase and other timings (not built here: the expression
+# language has no mod/floor, so the 720° windows would be written on the half angle,
+# e.g. ignition on sin((θ − θ_t)/2) rising and valve windows on cos(θ/2 − centre),
+# with cam-driven valve lift tables instead of piston ports, and a four-stroke V8
+# fires every 90°, not 45°).
 # Gas exchange through piston-controlled ports, symmetric about bottom dead centre
 # as in a loop-scavenged two-stroke: the exhaust port opens at theta_EO = 100° after
 # TDC and closes at 260°, the inlet (transfer) port opens at 120° and closes at 240°

@@ -191,3 +191,30 @@ def test_start_up_settles_to_a_steady_no_load_speed(run_scenario):
     assert 20e5 < peaks.mean() < 60e5
     bal = r.energy_balance
     assert abs(bal["residual"]) < 1e-6 * abs(bal["supplied"])
+
+
+def test_peak_pressure_falls_with_the_charge_as_the_unloaded_engine_speeds_up(start):
+    """Why the steady no-load peaks (~27 bar at ~525 rad/s) are below the chapter's ~40 bar
+    (models/engine/v8_engine.yaml, "Peak pressure at no load"): on the run-up after the
+    starter is off (revolutions 5 and 6, 266 and 278 rad/s, the last two whole revolutions
+    of the 0.4-s run, regulated fuel), cylinder 1's peak is near 40 bar (35-45 bar
+    accepted: the chapter's "about 40 bars" is prose, its data are lost; measured 41.2 and
+    39.5 bar) and falls from one revolution to the next while
+    the charge taken in per revolution falls as 1/ω (choked ports open over a fixed crank
+    angle: m_in·ω constant within 2 %, measured 0.1 %; over the whole 2-s run it stays
+    within 10 %, 0.82 g at 266 rad/s to 0.38 g at 525 rad/s)."""
+    r = start
+    t, th, w = r.time, sig(r, "flywheel.q"), sig(r, "flywheel.f")
+    P, mi = sig(r, "cyl1.P_gas"), sig(r, "cyl1.port_i.f")
+    speed, peak, charge = [], [], []
+    for k in (5, 6):
+        s = (th >= 2 * np.pi * k) & (th < 2 * np.pi * (k + 1))
+        assert s.any() and t[s][-1] < SHORT
+        speed.append(w[s].mean())
+        peak.append(P[s].max())
+        charge.append(trap(mi[s], t[s]))
+    assert 35e5 < peak[0] < 45e5
+    assert speed[0] < speed[1]
+    assert peak[0] > peak[1] and charge[0] > charge[1]
+    mw = np.array(charge) * np.array(speed)
+    assert np.max(np.abs(mw / mw.mean() - 1)) < 0.02

@@ -299,7 +299,7 @@ import math
 import numpy
 
 MODEL = 'v8_engine'
-MODEL_SHA256 = 'f4279704c6077625b3445979865d5fc75a57c3942f93ca9970a983faa28d2a98'
+MODEL_SHA256 = '9253c079656fd0412aa35bfb7a285ae8ee706a6f610d197ccd28b4a22b56b7ff'
 BGC_VERSION = '0.1.0'
 CODEGEN_VERSION = 2
 STATES = ('flywheel.p', 'block.q', 'clutch_spring.q', 'gear_in.p', 'prop_spring.q', 'vehicle.p', 'cyl1.chamber.m.q', 'cyl1.chamber.V.q', 'cyl1.chamber.E.q', 'cyl2.chamber.m.q', 'cyl2.chamber.V.q', 'cyl2.chamber.E.q', 'cyl3.chamber.m.q', 'cyl3.chamber.V.q', 'cyl3.chamber.E.q', 'cyl4.chamber.m.q', 'cyl4.chamber.V.q', 'cyl4.chamber.E.q', 'cyl5.chamber.m.q', 'cyl5.chamber.V.q', 'cyl5.chamber.E.q', 'cyl6.chamber.m.q', 'cyl6.chamber.V.q', 'cyl6.chamber.E.q', 'cyl7.chamber.m.q', 'cyl7.chamber.V.q', 'cyl7.chamber.E.q', 'cyl8.chamber.m.q', 'cyl8.chamber.V.q', 'cyl8.chamber.E.q', 'flywheel.q', 'cyl1.m_f.x', 'cyl2.m_f.x', 'cyl3.m_f.x', 'cyl4.m_f.x', 'cyl5.m_f.x', 'cyl6.m_f.x', 'cyl7.m_f.x', 'cyl8.m_f.x')
