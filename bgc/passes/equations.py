@@ -332,7 +332,10 @@ def derive_equations(causal: CausalGraph, tidy: bool = True) -> tuple[EquationSe
                                 * (1 if _port_direction(kind, p.name) == "in" else -1)
                                 for p in el.ports if p.bond not in pseudo])
                 dissipated.append((el.name, lost))
-                transfers.append(el.name)
+                if kind.role != "dissipator" and kind.name != "RS":
+                    # a reversible exchange (the gas C-field's volume port): a transfer into the
+                    # pseudo part; an RS heating a pseudo thermal part still dissipates
+                    transfers.append(el.name)
             else:
                 pseudo_elements.append(el.name)
             continue
