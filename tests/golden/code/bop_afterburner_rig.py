@@ -152,6 +152,7 @@ def signals(t, _X, _U, p):
 ENERGIES = ()
 SOURCES = ()
 DISSIPATORS = ()
+AUDIT_PSEUDO = ('ab.h_in', 'ab.h_r', 'ab.gas_ab', 'ab.h_out')
 
 
 def energies(t, _X, _U, p):

@@ -162,6 +162,7 @@ def signals(t, _X, _U, p):
 ENERGIES = ()
 SOURCES = ()
 DISSIPATORS = ()
+AUDIT_PSEUDO = ('hx.h_in', 'hx.h_out', 'hx.fluid_h', 'hx.c_in', 'hx.c_out', 'hx.fluid_c', 'hx.transfer')
 
 
 def energies(t, _X, _U, p):

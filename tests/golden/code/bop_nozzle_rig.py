@@ -138,6 +138,7 @@ def signals(t, _X, _U, p):
 ENERGIES = ()
 SOURCES = ()
 DISSIPATORS = ()
+AUDIT_PSEUDO = ('src_1', 'src_2', 'valve.nozzle')
 
 
 def energies(t, _X, _U, p):

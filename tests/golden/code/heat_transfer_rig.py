@@ -46,13 +46,13 @@ DISCRETE = ()
 DISCRETE_INITIAL = ()
 PARAMETERS = ('T_hot', 'T_cold', 'hot.m', 'hot.c', 'cold.m', 'cold.c', 'cond.G', 'rad.sigma', 'rad.A', 'rad.eps_a', 'rad.eps_b')
 PARAMETER_DEFAULTS = (1173.15, 973.15, 0.2, 600.0, 0.1, 450.0, 0.5, 5.670374419e-08, 0.01, 0.8, 0.6)
-PARAMETER_UNITS = ('K', 'K', 'kg', 'J/(kg*K)', 'kg', 'J/(kg*K)', 'W/K', 'W/(m^2*K^4)', 'm^2', '1', '1')
+PARAMETER_UNITS = ('K', 'K', 'kg', 'J/kg/K', 'kg', 'J/kg/K', 'W/K', 'W/m^2/K^4', 'm^2', '1', '1')
 INPUT_DEFAULTS = ()
 DISCRETE_UNITS = ()
 INPUT_UNITS = ()
 ELEMENT_KINDS = {'j_hot': '0', 'j_cold': '0', 'hot.mass': 'C', 'cold.mass': 'C', 'cond.rf': 'RF', 'rad.rf': 'RF'}
 BOND_NAMES = ('b1', 'b2', 'b3', 'b4', 'b5', 'b6')
-UNITS = {'b1.e': '', 'b1.f': '', 'b2.e': '', 'b2.f': '', 'b3.e': '', 'b3.f': '', 'b4.e': '', 'b4.f': '', 'b5.e': '', 'b5.f': '', 'b6.e': '', 'b6.f': '', 'cold.mass.e': '', 'cold.mass.f': '', 'cold.mass.p': '', 'cold.mass.q': '', 'cond.rf.a.e': '', 'cond.rf.a.f': '', 'cond.rf.b.e': '', 'cond.rf.b.f': '', 'hot.mass.e': '', 'hot.mass.f': '', 'hot.mass.p': '', 'hot.mass.q': '', 'rad.rf.a.e': '', 'rad.rf.a.f': '', 'rad.rf.b.e': '', 'rad.rf.b.f': ''}
+UNITS = {'T_cold': 'K', 'T_hot': 'K', 'b1.e': 'K', 'b1.f': 'W/K', 'b2.e': 'K', 'b2.f': 'W/K', 'b3.e': 'K', 'b3.f': 'W/K', 'b4.e': 'K', 'b4.f': 'W/K', 'b5.e': 'K', 'b5.f': 'W/K', 'b6.e': 'K', 'b6.f': 'W/K', 'cold.T': 'K', 'cold.c': 'J/kg/K', 'cold.m': 'kg', 'cold.mass.e': 'K', 'cold.mass.f': 'W/K', 'cold.mass.q': 'J/K', 'cond.G': 'W/K', 'cond.Q': 'W', 'cond.S_gen': 'W/K', 'cond.rf.a.e': 'K', 'cond.rf.a.f': 'W/K', 'cond.rf.b.e': 'K', 'cond.rf.b.f': 'W/K', 'hot.T': 'K', 'hot.c': 'J/kg/K', 'hot.m': 'kg', 'hot.mass.e': 'K', 'hot.mass.f': 'W/K', 'hot.mass.q': 'J/K', 'rad.A': 'm^2', 'rad.Q': 'W', 'rad.S_gen': 'W/K', 'rad.eps_a': '1', 'rad.eps_b': '1', 'rad.rf.a.e': 'K', 'rad.rf.a.f': 'W/K', 'rad.rf.b.e': 'K', 'rad.rf.b.f': 'W/K', 'rad.sigma': 'W/m^2/K^4'}
 SENSORS = {}
 
 

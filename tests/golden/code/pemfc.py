@@ -342,6 +342,7 @@ def signals(t, _X, _U, p):
 ENERGIES = ('dl_a', 'dl_c', 'plate_a', 'an', 'mem', 'ca', 'plate_c')
 SOURCES = ('hydrogen', 'oxygen', 'water', 'load', 'rev_heat', 'ambient', 'coolant')
 DISSIPATORS = ('k_pa', 'k_am', 'k_mc', 'k_cp', 'fr_a', 'fr_c', 'cool_a', 'cool_c', 'rad_a', 'rad_c')
+AUDIT_PSEUDO = ('p_an', 'D_H2', 'p_ca', 'D_O2')
 
 
 def energies(t, _X, _U, p):
