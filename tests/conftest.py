@@ -23,6 +23,14 @@ def runs_slow_tests(config) -> bool:
     return bool(config.getoption("--slow")) or ("slow" in markexpr and "not slow" not in markexpr)
 
 
+def pytest_configure(config):
+    # the per-model test families (tests/model_subset.py) run every model with --slow; set
+    # before the test modules are imported, as they parametrise at import
+    if runs_slow_tests(config):
+        import os
+        os.environ["BGC_TESTS_ALL_MODELS"] = "1"
+
+
 def pytest_collection_modifyitems(config, items):
     if runs_slow_tests(config):
         return

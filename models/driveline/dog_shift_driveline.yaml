@@ -74,7 +74,8 @@ signals:
   T_shaft: {type: function, expr: "shaft.e + shaft_r.e", description: "propeller shaft torque [N*m]"}
 events:
   shift_start: {when: "t - t_shift", direction: rising, set: {phase: 1, duty: 0, cut: 1}}
-  released:  {when: "max(valve.N_clamp - N_rel, abs(tr.mesh_2.e) - tau_dog)", direction: falling,
+  # each condition relative to its threshold (a force and a torque), so the max compares numbers
+  released:  {when: "max(valve.N_clamp/N_rel - 1, abs(tr.mesh_2.e)/tau_dog - 1)", direction: falling,
               set: {dog: "if_(phase > 0.5 and phase < 1.5, 0, dog)", t_neutral: "if_(phase > 0.5 and phase < 1.5, t, t_neutral)",
                     phase: "if_(phase > 0.5 and phase < 1.5, 2, phase)"}}
   dog_in:    {when: "t - t_neutral - T_dog", direction: rising, set: {dog: 1, duty: D_apply, phase: 3}}

@@ -45,8 +45,8 @@ parameters:
           source: "chosen for this example (a 3.6 mm orifice)", latex: "A"}
   Rg:    {value: 287.0, unit: J/(kg*K), description: "specific gas constant of the mixture (R of Eq. 6.151)",
           source: "air: Çengel & Boles, Thermodynamics, Table A-2 (0.2870 kJ/(kg K)); set the mixture's value where used", latex: "R"}
-  gam:   {value: 1.4, unit: "1", description: "ratio of specific heats γ of the mixture",
-          source: "air near room temperature: Çengel & Boles, Table A-2; set the mixture's value where used", latex: "\\gamma"}
+  gam_e: {value: 0.4, unit: "1", description: "γ − 1, the excess over 1 of the mixture's ratio of specific heats γ (given as γ − 1 so that every positive value is a gas)",
+          source: "air near room temperature, γ = 1.4: Çengel & Boles, Table A-2; set the mixture's value where used", latex: "\\gamma_{e}"}
   cp:    {value: 1004.5, unit: J/(kg*K), description: "specific heat at constant pressure, c_p = γR/(γ − 1), for the carried enthalpy",
           source: "γ R/(γ − 1) with the defaults above", latex: "c_{p}"}
   psi_reg: {value: 1.0e-6, unit: "1", description: "regularisation of sqrt(ψ) near P_r = 1",
@@ -54,6 +54,7 @@ parameters:
 signals:
   p_1:   {type: function, expr: "b_u.e", description: "pressure on side 1 [Pa]"}
   p_2:   {type: function, expr: "b_d.e", description: "pressure on side 2 [Pa]"}
+  gam:   {type: function, expr: "1 + gam_e", description: "ratio of specific heats γ"}
   P_cr:  {type: function, expr: "(2/(gam + 1))**(gam/(gam - 1))", description: "critical pressure ratio"}
   fwd:   {type: function, expr: "if_(p_1 >= p_2, 1, -1)", description: "+1 for flow from side 1 to side 2, −1 reversed"}
   p_u:   {type: function, expr: "if_(p_1 >= p_2, p_1, p_2)", description: "upstream pressure [Pa]"}

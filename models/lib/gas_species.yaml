@@ -31,10 +31,13 @@
 bgc: 1
 model: gas_species
 description: NASA-7 species data (GRI-Mech 3.0 thermo30.dat) for H2, H2O, O2, N2, evaluated at T_ref on a mass basis.
+# a data submodel: no power ports; users read its signals (gas.R_H2, ...) as instance signals
+ports: {}
 parameters:
   Rg:     {value: 8.314462618, unit: J/(mol*K), description: molar gas constant, source: "CODATA 2018 (exact: N_A·k_B)", latex: "R"}
   T_ref:  {value: 1073.15, unit: K, description: "reference temperature of the constant-property values",
            source: "chosen: the SOFC operating temperature of §9.5.4 (1,073 K); override per model"}
+  T_unit: {value: 1.0, unit: K, description: "the kelvin the NASA-7 polynomials are written in: their a1 ln T term is ln(T / 1 K)", source: "NASA TM-4513 (polynomials in T/K)", latex: "T_{u}"}
   p_ref:  {value: 1.0e5, unit: Pa, description: "standard pressure p° of the polynomials' entropy", source: "NASA TM-4513 (1 bar)", latex: "p^{\\circ}"}
   M_H2:   {value: 2.016e-3, unit: kg/mol, description: molar mass of H2, source: "IUPAC 2013 standard atomic weights"}
   M_H2O:  {value: 18.015e-3, unit: kg/mol, description: molar mass of H2O, source: "IUPAC 2013 standard atomic weights"}
@@ -75,7 +78,7 @@ signals:
   cv_H2: {type: function, expr: "cp_H2 - R_H2", description: "c_v = c_p − R of H2 at T_ref [J/(kg K)]"}
   h_H2:  {type: function, expr: "Rg/M_H2*T_ref*(H2_a1 + H2_a2*T_ref/2 + H2_a3*T_ref**2/3 + H2_a4*T_ref**3/4 + H2_a5*T_ref**4/5 + H2_a6/T_ref)",
            description: "specific enthalpy of H2 at T_ref, formation enthalpy included [J/kg]"}
-  s_H2:  {type: function, expr: "Rg/M_H2*(H2_a1*log(T_ref) + H2_a2*T_ref + H2_a3*T_ref**2/2 + H2_a4*T_ref**3/3 + H2_a5*T_ref**4/4 + H2_a7)",
+  s_H2:  {type: function, expr: "Rg/M_H2*(H2_a1*log(T_ref/T_unit) + H2_a2*T_ref + H2_a3*T_ref**2/2 + H2_a4*T_ref**3/3 + H2_a5*T_ref**4/4 + H2_a7)",
            description: "specific entropy of H2 at T_ref and p° [J/(kg K)]"}
   R_H2O:  {type: function, expr: "Rg/M_H2O", description: "specific gas constant of H2O [J/(kg K)]"}
   cp_H2O: {type: function, expr: "Rg/M_H2O*(H2O_a1 + H2O_a2*T_ref + H2O_a3*T_ref**2 + H2O_a4*T_ref**3 + H2O_a5*T_ref**4)",
@@ -83,7 +86,7 @@ signals:
   cv_H2O: {type: function, expr: "cp_H2O - R_H2O", description: "c_v = c_p − R of H2O at T_ref [J/(kg K)]"}
   h_H2O:  {type: function, expr: "Rg/M_H2O*T_ref*(H2O_a1 + H2O_a2*T_ref/2 + H2O_a3*T_ref**2/3 + H2O_a4*T_ref**3/4 + H2O_a5*T_ref**4/5 + H2O_a6/T_ref)",
            description: "specific enthalpy of H2O at T_ref, formation enthalpy included [J/kg]"}
-  s_H2O:  {type: function, expr: "Rg/M_H2O*(H2O_a1*log(T_ref) + H2O_a2*T_ref + H2O_a3*T_ref**2/2 + H2O_a4*T_ref**3/3 + H2O_a5*T_ref**4/4 + H2O_a7)",
+  s_H2O:  {type: function, expr: "Rg/M_H2O*(H2O_a1*log(T_ref/T_unit) + H2O_a2*T_ref + H2O_a3*T_ref**2/2 + H2O_a4*T_ref**3/3 + H2O_a5*T_ref**4/4 + H2O_a7)",
            description: "specific entropy of H2O at T_ref and p° [J/(kg K)]"}
   R_O2:  {type: function, expr: "Rg/M_O2", description: "specific gas constant of O2 [J/(kg K)]"}
   cp_O2: {type: function, expr: "Rg/M_O2*(O2_a1 + O2_a2*T_ref + O2_a3*T_ref**2 + O2_a4*T_ref**3 + O2_a5*T_ref**4)",
@@ -91,7 +94,7 @@ signals:
   cv_O2: {type: function, expr: "cp_O2 - R_O2", description: "c_v = c_p − R of O2 at T_ref [J/(kg K)]"}
   h_O2:  {type: function, expr: "Rg/M_O2*T_ref*(O2_a1 + O2_a2*T_ref/2 + O2_a3*T_ref**2/3 + O2_a4*T_ref**3/4 + O2_a5*T_ref**4/5 + O2_a6/T_ref)",
            description: "specific enthalpy of O2 at T_ref, formation enthalpy included [J/kg]"}
-  s_O2:  {type: function, expr: "Rg/M_O2*(O2_a1*log(T_ref) + O2_a2*T_ref + O2_a3*T_ref**2/2 + O2_a4*T_ref**3/3 + O2_a5*T_ref**4/4 + O2_a7)",
+  s_O2:  {type: function, expr: "Rg/M_O2*(O2_a1*log(T_ref/T_unit) + O2_a2*T_ref + O2_a3*T_ref**2/2 + O2_a4*T_ref**3/3 + O2_a5*T_ref**4/4 + O2_a7)",
            description: "specific entropy of O2 at T_ref and p° [J/(kg K)]"}
   R_N2:  {type: function, expr: "Rg/M_N2", description: "specific gas constant of N2 [J/(kg K)]"}
   cp_N2: {type: function, expr: "Rg/M_N2*(N2_a1 + N2_a2*T_ref + N2_a3*T_ref**2 + N2_a4*T_ref**3 + N2_a5*T_ref**4)",
@@ -99,5 +102,5 @@ signals:
   cv_N2: {type: function, expr: "cp_N2 - R_N2", description: "c_v = c_p − R of N2 at T_ref [J/(kg K)]"}
   h_N2:  {type: function, expr: "Rg/M_N2*T_ref*(N2_a1 + N2_a2*T_ref/2 + N2_a3*T_ref**2/3 + N2_a4*T_ref**3/4 + N2_a5*T_ref**4/5 + N2_a6/T_ref)",
            description: "specific enthalpy of N2 at T_ref, formation enthalpy included [J/kg]"}
-  s_N2:  {type: function, expr: "Rg/M_N2*(N2_a1*log(T_ref) + N2_a2*T_ref + N2_a3*T_ref**2/2 + N2_a4*T_ref**3/3 + N2_a5*T_ref**4/4 + N2_a7)",
+  s_N2:  {type: function, expr: "Rg/M_N2*(N2_a1*log(T_ref/T_unit) + N2_a2*T_ref + N2_a3*T_ref**2/2 + N2_a4*T_ref**3/3 + N2_a5*T_ref**4/4 + N2_a7)",
            description: "specific entropy of N2 at T_ref and p° [J/(kg K)]"}

@@ -9,6 +9,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from model_subset import per_model
 import xarray as xr
 
 from bgc.cli import main
@@ -28,6 +29,8 @@ def _is_scenario(path: Path) -> bool:
 
 
 SCENARIOS = sorted(p for p in MODELS.rglob("*.yaml") if _is_scenario(p))
+# the scenarios the per-scenario tests run: those of the representative models, all with --slow
+RUN_SCENARIOS = per_model(SCENARIOS, scenarios=True)
 
 
 @pytest.fixture(scope="module", autouse=True)
@@ -67,7 +70,7 @@ def test_there_are_scenarios_for_every_model():
     assert not missing, f"models without a scenario: {missing}"
 
 
-@pytest.mark.parametrize("scenario", SCENARIOS, ids=[s.relative_to(MODELS).as_posix() for s in SCENARIOS])
+@pytest.mark.parametrize("scenario", RUN_SCENARIOS, ids=[s.relative_to(MODELS).as_posix() for s in RUN_SCENARIOS])
 def test_scenario_declares_its_schema(scenario):
     first = scenario.read_text(encoding="utf-8").splitlines()[0]
     m = re.fullmatch(r"# yaml-language-server: \$schema=(\S+)", first)
@@ -75,7 +78,7 @@ def test_scenario_declares_its_schema(scenario):
     assert (scenario.parent / m.group(1)).resolve() == SCHEMA.resolve()
 
 
-@pytest.mark.parametrize("scenario", SCENARIOS, ids=[s.relative_to(MODELS).as_posix() for s in SCENARIOS])
+@pytest.mark.parametrize("scenario", RUN_SCENARIOS, ids=[s.relative_to(MODELS).as_posix() for s in RUN_SCENARIOS])
 def test_every_scenario_simulates_and_opens_in_xarray(scenario, tmp_path, capsys):
     # the first tenth of each run (the validation tests run them whole): the command line,
     # the file and its layout are what is checked here

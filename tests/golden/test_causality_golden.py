@@ -18,6 +18,7 @@ import json
 from pathlib import Path
 
 import pytest
+from model_subset import per_model
 
 from bgc.api import check_model, model_files
 
@@ -26,7 +27,8 @@ MODELS = ROOT / "models"
 GOLDEN = Path(__file__).resolve().parent / "causality"
 REFRESH = "python -m pytest tests/golden --update-golden"
 
-MODEL_FILES = model_files([MODELS], submodels=False) if MODELS.is_dir() else []
+ALL_MODEL_FILES = model_files([MODELS], submodels=False) if MODELS.is_dir() else []
+MODEL_FILES = per_model(ALL_MODEL_FILES)   # every model with --slow (tests/model_subset.py)
 
 
 def reduce_report(doc: dict) -> dict:
@@ -92,7 +94,7 @@ def test_causality_matches_golden(model: Path, update_golden: bool):
 
 def test_no_stale_golden_files(update_golden: bool):
     """Every golden file belongs to a model under models/."""
-    stems = {f.stem for f in MODEL_FILES}
+    stems = {f.stem for f in ALL_MODEL_FILES}
     stale = sorted(p for p in GOLDEN.glob("*.json") if p.stem not in stems)
     if update_golden:
         for p in stale:

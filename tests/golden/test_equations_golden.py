@@ -38,6 +38,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from model_subset import per_model
 import sympy as sp
 from sympy.parsing.sympy_parser import parse_expr, standard_transformations
 
@@ -54,7 +55,8 @@ WHAT = {"text": "render_equations(se, 'text')", "code": "generate_module(se).sou
 REFRESH = "python -m pytest tests/golden --update-golden"
 END = "# end of header"
 
-MODEL_FILES = model_files([MODELS], submodels=False) if MODELS.is_dir() else []
+ALL_MODEL_FILES = model_files([MODELS], submodels=False) if MODELS.is_dir() else []
+MODEL_FILES = per_model(ALL_MODEL_FILES)   # every model with --slow (tests/model_subset.py)
 IDS = [f.relative_to(MODELS).as_posix() for f in MODEL_FILES]
 
 
@@ -263,7 +265,9 @@ def test_matches_golden(model: Path, kind: str, outputs: dict, update_golden: bo
 
 def test_no_stale_golden_files(outputs: dict, update_golden: bool):
     """Every golden file belongs to a model under models/ that compiles."""
-    compiling = {Path(p).stem for p, r in outputs["models"].items() if "error" not in r}
+    # the quick run compiles a subset (tests/model_subset.py): models outside it count as compiling
+    failing = {Path(p).stem for p, r in outputs["models"].items() if "error" in r}
+    compiling = {f.stem for f in ALL_MODEL_FILES} - failing
     stale = sorted(p for kind, folder in GOLDEN.items() for p in folder.glob(f"*{SUFFIX[kind]}")
                    if p.stem not in compiling)
     if update_golden:

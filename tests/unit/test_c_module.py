@@ -17,6 +17,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from model_subset import per_model
 
 import bgc
 from bgc.api import model_files
@@ -30,13 +31,15 @@ from bgc.backends.c_build import STRICT, CModel, build_library, find_compiler  #
 
 ROOT = Path(__file__).resolve().parents[2]
 MODELS = ROOT / "models"
-MODEL_FILES = model_files([MODELS], submodels=False) if MODELS.is_dir() else []
+ALL_MODEL_FILES = model_files([MODELS], submodels=False) if MODELS.is_dir() else []
+MODEL_FILES = per_model(ALL_MODEL_FILES)   # every model with --slow (tests/model_subset.py)
 IDS = [f.relative_to(MODELS).as_posix() for f in MODEL_FILES]
 # Models whose audit Jacobian entries are small differences of large terms: in the SOFC the
 # gross enthalpy flows of the reservoirs (μ ṁ with formation enthalpies, ~1e3 W) cancel to
 # entries ~10, and the C and Python evaluation orders (cse regroups sums) round them apart
-# by ~2e-12 of the vector's largest entry, above this file's 1e-12. Known: a strict xfail.
-CANCELLING_AUDIT_TERMS = {"fuelcell/sofc_cell.yaml"}
+# by ~2e-12 of the vector's largest entry; the audit Jacobian is now compared to 1e-10 (see below),
+# so none is listed today.
+CANCELLING_AUDIT_TERMS: set[str] = set()
 GCC = shutil.which("gcc")
 CLANG = shutil.which("clang")
 

@@ -17,6 +17,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from model_subset import per_model
 import sympy as sp
 
 import bgc
@@ -30,7 +31,8 @@ from bgc.naming import TIME
 
 ROOT = Path(__file__).resolve().parents[2]
 MODELS = ROOT / "models"
-MODEL_FILES = model_files([MODELS], submodels=False) if MODELS.is_dir() else []
+ALL_MODEL_FILES = model_files([MODELS], submodels=False) if MODELS.is_dir() else []
+MODEL_FILES = per_model(ALL_MODEL_FILES)   # every model with --slow (tests/model_subset.py)
 IDS = [f.relative_to(MODELS).as_posix() for f in MODEL_FILES]
 # Models whose rates are ill-conditioned at the random points (states in [-1, 1]): the SOFC's
 # convection fields compute partial pressures as exp((μ − μ°(T))/(R T)) from chemical

@@ -5,12 +5,13 @@ import re
 from pathlib import Path
 
 import pytest
+from model_subset import per_model
 
 from bgc.api import check_model, model_files
 from bgc.draw import diagram_dot, render, renderer
 
 ROOT = Path(__file__).resolve().parents[2]
-MODELS = model_files([ROOT / "models"])
+MODELS = per_model(model_files([ROOT / "models"]))   # every model with --slow (tests/model_subset.py)
 EDGE = re.compile(r'^\s*(e\d+) -> (e\d+) \[(.*)\];$')
 NODE = re.compile(r'^\s*(e\d+) \[label=(.*)\];$')
 ATTR = re.compile(r'(\w+)="((?:[^"\\]|\\.)*)"')

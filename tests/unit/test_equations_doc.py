@@ -8,6 +8,7 @@ from functools import lru_cache
 from pathlib import Path
 
 import pytest
+from model_subset import per_model
 import sympy as sp
 from sympy.parsing.sympy_parser import parse_expr, standard_transformations
 
@@ -19,7 +20,8 @@ from bgc.naming import latex_name, py_name, sym
 
 ROOT = Path(__file__).resolve().parents[2]
 MODELS = ROOT / "models"
-MODEL_FILES = model_files([MODELS], submodels=False) if MODELS.is_dir() else []
+ALL_MODEL_FILES = model_files([MODELS], submodels=False) if MODELS.is_dir() else []
+MODEL_FILES = per_model(ALL_MODEL_FILES)   # every model with --slow (tests/model_subset.py)
 IDS = [f.relative_to(MODELS).as_posix() for f in MODEL_FILES]
 # Models whose LaTeX is too wide for TeX ("Dimension too large"): the solution of their
 # derivative-causality elimination is printed unsimplified (~37 000 characters a line).

@@ -125,7 +125,7 @@ import math
 import numpy
 
 MODEL = 'dog_shift_driveline'
-MODEL_SHA256 = '97427f41ab8fbe202d17a849ae9efe53f124f7c58f62b291c7016e7ee02154b2'
+MODEL_SHA256 = '0a66a9b7123a2715a7cd70a1139de327b52b4aaf211fc01d33729b782e979b4c'
 BGC_VERSION = '0.1.0'
 CODEGEN_VERSION = 2
 STATES = ('engine.p', 'shaft.q', 'car.p', 'valve.coil_l.p', 'valve.plunger.p', 'valve.plunger_spring.q', 'valve.cav_s.q', 'valve.spool.p', 'valve.spool_spring.q', 'valve.chamber.q', 'valve.pipe.p', 'valve.cavity.q', 'valve.piston.p', 'valve.pack.q', 'tr.shafts.u.p', 'tr.shafts.d.p', 'tr.mesh_2.q', 'tr.mesh_3.q', 'duty_r.y')
@@ -886,7 +886,7 @@ def event_guards(t, x, u, p):
     b4__f = engine__f - tr__shafts__u__f
     valve__N_clamp = valve__k_c*(max(0, valve__pack__q - valve__x_0))
     tr__mesh_2__e = tr__K_m*tr__mesh_2__q
-    return (t - t_shift, max(valve__N_clamp - N_rel, -tau_dog + abs(tr__mesh_2__e)), t - T_dog - t_neutral, b4__f - w_lock)
+    return (t - t_shift, max(-1 + valve__N_clamp/N_rel, -1 + abs(tr__mesh_2__e)/tau_dog), t - T_dog - t_neutral, b4__f - w_lock)
 
 
 def event_0(t, x, u, p):

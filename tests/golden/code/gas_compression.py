@@ -25,39 +25,40 @@
 #     p[3]  p2_0                 = 40000.0 [Pa] initial partial pressure of H2O
 #     p[4]  tau                  = 1.0 [s] time constant of the compression: V̇ = −(V_0/2)/tau exp(−t/tau)
 #     p[5]  sp.Rg                = 8.314462618 [J/(mol*K)] molar gas constant
-#     p[6]  sp.p_ref             = 100000.0 [Pa] standard pressure p° of the polynomials' entropy
-#     p[7]  sp.M_H2              = 0.002016 [kg/mol] molar mass of H2
-#     p[8]  sp.M_H2O             = 0.018015 [kg/mol] molar mass of H2O
-#     p[9]  sp.M_O2              = 0.031998 [kg/mol] molar mass of O2
-#     p[10]  sp.M_N2              = 0.028014 [kg/mol] molar mass of N2
-#     p[11]  sp.H2_a1             = 3.3372792 [1] H2 NASA-7 a1 (1000–3500 K)
-#     p[12]  sp.H2_a2             = -4.94024731e-05 [1/K] H2 NASA-7 a2
-#     p[13]  sp.H2_a3             = 4.99456778e-07 [1/K^2] H2 NASA-7 a3
-#     p[14]  sp.H2_a4             = -1.79566394e-10 [1/K^3] H2 NASA-7 a4
-#     p[15]  sp.H2_a5             = 2.00255376e-14 [1/K^4] H2 NASA-7 a5
-#     p[16]  sp.H2_a6             = -950.158922 [K] H2 NASA-7 a6
-#     p[17]  sp.H2_a7             = -3.20502331 [1] H2 NASA-7 a7
-#     p[18]  sp.H2O_a1            = 3.03399249 [1] H2O NASA-7 a1 (1000–3500 K)
-#     p[19]  sp.H2O_a2            = 0.00217691804 [1/K] H2O NASA-7 a2
-#     p[20]  sp.H2O_a3            = -1.64072518e-07 [1/K^2] H2O NASA-7 a3
-#     p[21]  sp.H2O_a4            = -9.7041987e-11 [1/K^3] H2O NASA-7 a4
-#     p[22]  sp.H2O_a5            = 1.68200992e-14 [1/K^4] H2O NASA-7 a5
-#     p[23]  sp.H2O_a6            = -30004.2971 [K] H2O NASA-7 a6
-#     p[24]  sp.H2O_a7            = 4.9667701 [1] H2O NASA-7 a7
-#     p[25]  sp.O2_a1             = 3.28253784 [1] O2 NASA-7 a1 (1000–3500 K)
-#     p[26]  sp.O2_a2             = 0.00148308754 [1/K] O2 NASA-7 a2
-#     p[27]  sp.O2_a3             = -7.57966669e-07 [1/K^2] O2 NASA-7 a3
-#     p[28]  sp.O2_a4             = 2.09470555e-10 [1/K^3] O2 NASA-7 a4
-#     p[29]  sp.O2_a5             = -2.16717794e-14 [1/K^4] O2 NASA-7 a5
-#     p[30]  sp.O2_a6             = -1088.45772 [K] O2 NASA-7 a6
-#     p[31]  sp.O2_a7             = 5.45323129 [1] O2 NASA-7 a7
-#     p[32]  sp.N2_a1             = 2.92664 [1] N2 NASA-7 a1 (1000–5000 K)
-#     p[33]  sp.N2_a2             = 0.0014879768 [1/K] N2 NASA-7 a2
-#     p[34]  sp.N2_a3             = -5.68476e-07 [1/K^2] N2 NASA-7 a3
-#     p[35]  sp.N2_a4             = 1.0097038e-10 [1/K^3] N2 NASA-7 a4
-#     p[36]  sp.N2_a5             = -6.753351e-15 [1/K^4] N2 NASA-7 a5
-#     p[37]  sp.N2_a6             = -922.7977 [K] N2 NASA-7 a6
-#     p[38]  sp.N2_a7             = 5.980528 [1] N2 NASA-7 a7
+#     p[6]  sp.T_unit            = 1.0 [K] the kelvin the NASA-7 polynomials are written in: their a1 ln T term is ln(T / 1 K)
+#     p[7]  sp.p_ref             = 100000.0 [Pa] standard pressure p° of the polynomials' entropy
+#     p[8]  sp.M_H2              = 0.002016 [kg/mol] molar mass of H2
+#     p[9]  sp.M_H2O             = 0.018015 [kg/mol] molar mass of H2O
+#     p[10]  sp.M_O2              = 0.031998 [kg/mol] molar mass of O2
+#     p[11]  sp.M_N2              = 0.028014 [kg/mol] molar mass of N2
+#     p[12]  sp.H2_a1             = 3.3372792 [1] H2 NASA-7 a1 (1000–3500 K)
+#     p[13]  sp.H2_a2             = -4.94024731e-05 [1/K] H2 NASA-7 a2
+#     p[14]  sp.H2_a3             = 4.99456778e-07 [1/K^2] H2 NASA-7 a3
+#     p[15]  sp.H2_a4             = -1.79566394e-10 [1/K^3] H2 NASA-7 a4
+#     p[16]  sp.H2_a5             = 2.00255376e-14 [1/K^4] H2 NASA-7 a5
+#     p[17]  sp.H2_a6             = -950.158922 [K] H2 NASA-7 a6
+#     p[18]  sp.H2_a7             = -3.20502331 [1] H2 NASA-7 a7
+#     p[19]  sp.H2O_a1            = 3.03399249 [1] H2O NASA-7 a1 (1000–3500 K)
+#     p[20]  sp.H2O_a2            = 0.00217691804 [1/K] H2O NASA-7 a2
+#     p[21]  sp.H2O_a3            = -1.64072518e-07 [1/K^2] H2O NASA-7 a3
+#     p[22]  sp.H2O_a4            = -9.7041987e-11 [1/K^3] H2O NASA-7 a4
+#     p[23]  sp.H2O_a5            = 1.68200992e-14 [1/K^4] H2O NASA-7 a5
+#     p[24]  sp.H2O_a6            = -30004.2971 [K] H2O NASA-7 a6
+#     p[25]  sp.H2O_a7            = 4.9667701 [1] H2O NASA-7 a7
+#     p[26]  sp.O2_a1             = 3.28253784 [1] O2 NASA-7 a1 (1000–3500 K)
+#     p[27]  sp.O2_a2             = 0.00148308754 [1/K] O2 NASA-7 a2
+#     p[28]  sp.O2_a3             = -7.57966669e-07 [1/K^2] O2 NASA-7 a3
+#     p[29]  sp.O2_a4             = 2.09470555e-10 [1/K^3] O2 NASA-7 a4
+#     p[30]  sp.O2_a5             = -2.16717794e-14 [1/K^4] O2 NASA-7 a5
+#     p[31]  sp.O2_a6             = -1088.45772 [K] O2 NASA-7 a6
+#     p[32]  sp.O2_a7             = 5.45323129 [1] O2 NASA-7 a7
+#     p[33]  sp.N2_a1             = 2.92664 [1] N2 NASA-7 a1 (1000–5000 K)
+#     p[34]  sp.N2_a2             = 0.0014879768 [1/K] N2 NASA-7 a2
+#     p[35]  sp.N2_a3             = -5.68476e-07 [1/K^2] N2 NASA-7 a3
+#     p[36]  sp.N2_a4             = 1.0097038e-10 [1/K^3] N2 NASA-7 a4
+#     p[37]  sp.N2_a5             = -6.753351e-15 [1/K^4] N2 NASA-7 a5
+#     p[38]  sp.N2_a6             = -922.7977 [K] N2 NASA-7 a6
+#     p[39]  sp.N2_a7             = 5.980528 [1] N2 NASA-7 a7
 """Standalone model module generated by bgc; see the comments above."""
 import functools
 import json
@@ -75,15 +76,15 @@ INITIAL = (0.0, 0.0, 0.0, 0.0)
 INPUTS = ('dVdt',)
 DISCRETE = ()
 DISCRETE_INITIAL = ()
-PARAMETERS = ('V_0', 'T_0', 'p1_0', 'p2_0', 'tau', 'sp.Rg', 'sp.p_ref', 'sp.M_H2', 'sp.M_H2O', 'sp.M_O2', 'sp.M_N2', 'sp.H2_a1', 'sp.H2_a2', 'sp.H2_a3', 'sp.H2_a4', 'sp.H2_a5', 'sp.H2_a6', 'sp.H2_a7', 'sp.H2O_a1', 'sp.H2O_a2', 'sp.H2O_a3', 'sp.H2O_a4', 'sp.H2O_a5', 'sp.H2O_a6', 'sp.H2O_a7', 'sp.O2_a1', 'sp.O2_a2', 'sp.O2_a3', 'sp.O2_a4', 'sp.O2_a5', 'sp.O2_a6', 'sp.O2_a7', 'sp.N2_a1', 'sp.N2_a2', 'sp.N2_a3', 'sp.N2_a4', 'sp.N2_a5', 'sp.N2_a6', 'sp.N2_a7')
-PARAMETER_DEFAULTS = (0.001, 1073.15, 60000.0, 40000.0, 1.0, 8.314462618, 100000.0, 0.002016, 0.018015, 0.031998, 0.028014, 3.3372792, -4.94024731e-05, 4.99456778e-07, -1.79566394e-10, 2.00255376e-14, -950.158922, -3.20502331, 3.03399249, 0.00217691804, -1.64072518e-07, -9.7041987e-11, 1.68200992e-14, -30004.2971, 4.9667701, 3.28253784, 0.00148308754, -7.57966669e-07, 2.09470555e-10, -2.16717794e-14, -1088.45772, 5.45323129, 2.92664, 0.0014879768, -5.68476e-07, 1.0097038e-10, -6.753351e-15, -922.7977, 5.980528)
-PARAMETER_UNITS = ('m^3', 'K', 'Pa', 'Pa', 's', 'J/mol/K', 'Pa', 'kg/mol', 'kg/mol', 'kg/mol', 'kg/mol', '1', '1/K', '1/K^2', '1/K^3', '1/K^4', 'K', '1', '1', '1/K', '1/K^2', '1/K^3', '1/K^4', 'K', '1', '1', '1/K', '1/K^2', '1/K^3', '1/K^4', 'K', '1', '1', '1/K', '1/K^2', '1/K^3', '1/K^4', 'K', '1')
+PARAMETERS = ('V_0', 'T_0', 'p1_0', 'p2_0', 'tau', 'sp.Rg', 'sp.T_unit', 'sp.p_ref', 'sp.M_H2', 'sp.M_H2O', 'sp.M_O2', 'sp.M_N2', 'sp.H2_a1', 'sp.H2_a2', 'sp.H2_a3', 'sp.H2_a4', 'sp.H2_a5', 'sp.H2_a6', 'sp.H2_a7', 'sp.H2O_a1', 'sp.H2O_a2', 'sp.H2O_a3', 'sp.H2O_a4', 'sp.H2O_a5', 'sp.H2O_a6', 'sp.H2O_a7', 'sp.O2_a1', 'sp.O2_a2', 'sp.O2_a3', 'sp.O2_a4', 'sp.O2_a5', 'sp.O2_a6', 'sp.O2_a7', 'sp.N2_a1', 'sp.N2_a2', 'sp.N2_a3', 'sp.N2_a4', 'sp.N2_a5', 'sp.N2_a6', 'sp.N2_a7')
+PARAMETER_DEFAULTS = (0.001, 1073.15, 60000.0, 40000.0, 1.0, 8.314462618, 1.0, 100000.0, 0.002016, 0.018015, 0.031998, 0.028014, 3.3372792, -4.94024731e-05, 4.99456778e-07, -1.79566394e-10, 2.00255376e-14, -950.158922, -3.20502331, 3.03399249, 0.00217691804, -1.64072518e-07, -9.7041987e-11, 1.68200992e-14, -30004.2971, 4.9667701, 3.28253784, 0.00148308754, -7.57966669e-07, 2.09470555e-10, -2.16717794e-14, -1088.45772, 5.45323129, 2.92664, 0.0014879768, -5.68476e-07, 1.0097038e-10, -6.753351e-15, -922.7977, 5.980528)
+PARAMETER_UNITS = ('m^3', 'K', 'Pa', 'Pa', 's', 'J/mol/K', 'K', 'Pa', 'kg/mol', 'kg/mol', 'kg/mol', 'kg/mol', '1', '1/K', '1/K^2', '1/K^3', '1/K^4', 'K', '1', '1', '1/K', '1/K^2', '1/K^3', '1/K^4', 'K', '1', '1', '1/K', '1/K^2', '1/K^3', '1/K^4', 'K', '1', '1', '1/K', '1/K^2', '1/K^3', '1/K^4', 'K', '1')
 INPUT_DEFAULTS = (0.0,)
 DISCRETE_UNITS = ()
 INPUT_UNITS = ('m^3/s',)
 ELEMENT_KINDS = {'piston': 'Sf', 'wall': 'Sf', 'shut1': 'Sf', 'shut2': 'Sf', 'mix.gas': 'CF'}
 BOND_NAMES = ('b1', 'b2', 'b3', 'b4')
-UNITS = {'T_0': 'K', 'V_0': 'm^3', 'b1.e': 'Pa', 'b1.f': 'm^3/s', 'b2.e': 'K', 'b2.f': 'W/K', 'b3.e': 'J/kg', 'b3.f': 'N s/m', 'b4.e': 'J/kg', 'b4.f': 'N s/m', 'dVdt': 'm^3/s', 'mix.R1': 'J/kg/K', 'mix.R2': 'J/kg/K', 'mix.T_gas': 'K', 'mix.T_r': 'K', 'mix.cv1': 'J/kg/K', 'mix.cv2': 'J/kg/K', 'mix.gas.S.e': 'K', 'mix.gas.S.f': 'W/K', 'mix.gas.S.q': 'J/K', 'mix.gas.V.e': 'Pa', 'mix.gas.V.f': 'm^3/s', 'mix.gas.V.q': 'm^3', 'mix.gas.m1.e': 'J/kg', 'mix.gas.m1.f': 'N s/m', 'mix.gas.m1.q': 'kg', 'mix.gas.m2.e': 'J/kg', 'mix.gas.m2.f': 'N s/m', 'mix.gas.m2.q': 'kg', 'mix.h1': 'J/kg', 'mix.h2': 'J/kg', 'mix.p1': 'Pa', 'mix.p2': 'Pa', 'mix.p_gas': 'Pa', 'mix.p_r': 'Pa', 'mix.s1': 'J/kg/K', 'mix.s2': 'J/kg/K', 'mix.w1': '1', 'p1_0': 'Pa', 'p2_0': 'Pa', 'piston.e': 'Pa', 'piston.f': 'm^3/s', 'shut1.e': 'J/kg', 'shut1.f': 'N s/m', 'shut2.e': 'J/kg', 'shut2.f': 'N s/m', 'sp.H2O_a1': '1', 'sp.H2O_a2': '1/K', 'sp.H2O_a3': '1/K^2', 'sp.H2O_a4': '1/K^3', 'sp.H2O_a5': '1/K^4', 'sp.H2O_a6': 'K', 'sp.H2O_a7': '1', 'sp.H2_a1': '1', 'sp.H2_a2': '1/K', 'sp.H2_a3': '1/K^2', 'sp.H2_a4': '1/K^3', 'sp.H2_a5': '1/K^4', 'sp.H2_a6': 'K', 'sp.H2_a7': '1', 'sp.M_H2': 'kg/mol', 'sp.M_H2O': 'kg/mol', 'sp.M_N2': 'kg/mol', 'sp.M_O2': 'kg/mol', 'sp.N2_a1': '1', 'sp.N2_a2': '1/K', 'sp.N2_a3': '1/K^2', 'sp.N2_a4': '1/K^3', 'sp.N2_a5': '1/K^4', 'sp.N2_a6': 'K', 'sp.N2_a7': '1', 'sp.O2_a1': '1', 'sp.O2_a2': '1/K', 'sp.O2_a3': '1/K^2', 'sp.O2_a4': '1/K^3', 'sp.O2_a5': '1/K^4', 'sp.O2_a6': 'K', 'sp.O2_a7': '1', 'sp.R_H2': 'J/kg/K', 'sp.R_H2O': 'J/kg/K', 'sp.R_N2': 'J/kg/K', 'sp.R_O2': 'J/kg/K', 'sp.Rg': 'J/mol/K', 'sp.cp_H2': 'J/kg/K', 'sp.cp_H2O': 'J/kg/K', 'sp.cp_N2': 'J/kg/K', 'sp.cp_O2': 'J/kg/K', 'sp.cv_H2': 'J/kg/K', 'sp.cv_H2O': 'J/kg/K', 'sp.cv_N2': 'J/kg/K', 'sp.cv_O2': 'J/kg/K', 'sp.h_H2': 'J/kg', 'sp.h_H2O': 'J/kg', 'sp.h_N2': 'J/kg', 'sp.h_O2': 'J/kg', 'sp.p_ref': 'Pa', 'sp.s_H2': 'J/kg/K', 'sp.s_H2O': 'J/kg/K', 'sp.s_N2': 'J/kg/K', 'sp.s_O2': 'J/kg/K', 'tau': 's', 'wall.e': 'K', 'wall.f': 'W/K'}
+UNITS = {'T_0': 'K', 'V_0': 'm^3', 'b1.e': 'Pa', 'b1.f': 'm^3/s', 'b2.e': 'K', 'b2.f': 'W/K', 'b3.e': 'J/kg', 'b3.f': 'N s/m', 'b4.e': 'J/kg', 'b4.f': 'N s/m', 'dVdt': 'm^3/s', 'mix.R1': 'J/kg/K', 'mix.R2': 'J/kg/K', 'mix.T_gas': 'K', 'mix.T_r': 'K', 'mix.cv1': 'J/kg/K', 'mix.cv2': 'J/kg/K', 'mix.gas.S.e': 'K', 'mix.gas.S.f': 'W/K', 'mix.gas.S.q': 'J/K', 'mix.gas.V.e': 'Pa', 'mix.gas.V.f': 'm^3/s', 'mix.gas.V.q': 'm^3', 'mix.gas.m1.e': 'J/kg', 'mix.gas.m1.f': 'N s/m', 'mix.gas.m1.q': 'kg', 'mix.gas.m2.e': 'J/kg', 'mix.gas.m2.f': 'N s/m', 'mix.gas.m2.q': 'kg', 'mix.h1': 'J/kg', 'mix.h2': 'J/kg', 'mix.p1': 'Pa', 'mix.p2': 'Pa', 'mix.p_gas': 'Pa', 'mix.p_r': 'Pa', 'mix.s1': 'J/kg/K', 'mix.s2': 'J/kg/K', 'mix.w1': '1', 'p1_0': 'Pa', 'p2_0': 'Pa', 'piston.e': 'Pa', 'piston.f': 'm^3/s', 'shut1.e': 'J/kg', 'shut1.f': 'N s/m', 'shut2.e': 'J/kg', 'shut2.f': 'N s/m', 'sp.H2O_a1': '1', 'sp.H2O_a2': '1/K', 'sp.H2O_a3': '1/K^2', 'sp.H2O_a4': '1/K^3', 'sp.H2O_a5': '1/K^4', 'sp.H2O_a6': 'K', 'sp.H2O_a7': '1', 'sp.H2_a1': '1', 'sp.H2_a2': '1/K', 'sp.H2_a3': '1/K^2', 'sp.H2_a4': '1/K^3', 'sp.H2_a5': '1/K^4', 'sp.H2_a6': 'K', 'sp.H2_a7': '1', 'sp.M_H2': 'kg/mol', 'sp.M_H2O': 'kg/mol', 'sp.M_N2': 'kg/mol', 'sp.M_O2': 'kg/mol', 'sp.N2_a1': '1', 'sp.N2_a2': '1/K', 'sp.N2_a3': '1/K^2', 'sp.N2_a4': '1/K^3', 'sp.N2_a5': '1/K^4', 'sp.N2_a6': 'K', 'sp.N2_a7': '1', 'sp.O2_a1': '1', 'sp.O2_a2': '1/K', 'sp.O2_a3': '1/K^2', 'sp.O2_a4': '1/K^3', 'sp.O2_a5': '1/K^4', 'sp.O2_a6': 'K', 'sp.O2_a7': '1', 'sp.R_H2': 'J/kg/K', 'sp.R_H2O': 'J/kg/K', 'sp.R_N2': 'J/kg/K', 'sp.R_O2': 'J/kg/K', 'sp.Rg': 'J/mol/K', 'sp.T_unit': 'K', 'sp.cp_H2': 'J/kg/K', 'sp.cp_H2O': 'J/kg/K', 'sp.cp_N2': 'J/kg/K', 'sp.cp_O2': 'J/kg/K', 'sp.cv_H2': 'J/kg/K', 'sp.cv_H2O': 'J/kg/K', 'sp.cv_N2': 'J/kg/K', 'sp.cv_O2': 'J/kg/K', 'sp.h_H2': 'J/kg', 'sp.h_H2O': 'J/kg', 'sp.h_N2': 'J/kg', 'sp.h_O2': 'J/kg', 'sp.p_ref': 'Pa', 'sp.s_H2': 'J/kg/K', 'sp.s_H2O': 'J/kg/K', 'sp.s_N2': 'J/kg/K', 'sp.s_O2': 'J/kg/K', 'tau': 's', 'wall.e': 'K', 'wall.f': 'W/K'}
 SENSORS = {}
 
 
@@ -102,7 +103,7 @@ def rhs(t, x, u, p):
     """State derivatives dx/dt; x, u, p are sequences of floats in the orders above."""
     _, _, _, _ = x
     dVdt, = u
-    _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _ = p
+    _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _ = p
     return numpy.array([dVdt, 0, 0, 0])
 
 
@@ -117,7 +118,7 @@ def jac_values(t, x, u, p):
     """∂(dx/dt)/∂x, derived symbolically: the nonzero entries in the CSC order of JAC_INDPTR, JAC_INDICES."""
     _, _, _, _ = x
     _, = u
-    _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _ = p
+    _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _ = p
     _v = [
     ]
     return numpy.array(_v, dtype=float)
@@ -140,16 +141,16 @@ def signals(t, _X, _U, p):
     _U = numpy.asarray(_U, dtype=float).reshape(1, -1)
     mix__gas__V__q, mix__gas__S__q, mix__gas__m1__q, mix__gas__m2__q = _X
     dVdt, = _U
-    V_0, T_0, p1_0, p2_0, tau, sp__Rg, sp__p_ref, sp__M_H2, sp__M_H2O, sp__M_O2, sp__M_N2, sp__H2_a1, sp__H2_a2, sp__H2_a3, sp__H2_a4, sp__H2_a5, sp__H2_a6, sp__H2_a7, sp__H2O_a1, sp__H2O_a2, sp__H2O_a3, sp__H2O_a4, sp__H2O_a5, sp__H2O_a6, sp__H2O_a7, sp__O2_a1, sp__O2_a2, sp__O2_a3, sp__O2_a4, sp__O2_a5, sp__O2_a6, sp__O2_a7, sp__N2_a1, sp__N2_a2, sp__N2_a3, sp__N2_a4, sp__N2_a5, sp__N2_a6, sp__N2_a7 = p
+    V_0, T_0, p1_0, p2_0, tau, sp__Rg, sp__T_unit, sp__p_ref, sp__M_H2, sp__M_H2O, sp__M_O2, sp__M_N2, sp__H2_a1, sp__H2_a2, sp__H2_a3, sp__H2_a4, sp__H2_a5, sp__H2_a6, sp__H2_a7, sp__H2O_a1, sp__H2O_a2, sp__H2O_a3, sp__H2O_a4, sp__H2O_a5, sp__H2O_a6, sp__H2O_a7, sp__O2_a1, sp__O2_a2, sp__O2_a3, sp__O2_a4, sp__O2_a5, sp__O2_a6, sp__O2_a7, sp__N2_a1, sp__N2_a2, sp__N2_a3, sp__N2_a4, sp__N2_a5, sp__N2_a6, sp__N2_a7 = p
     _full = numpy.ones_like(t)
     sp__R_H2 = sp__Rg/sp__M_H2
     sp__cp_H2 = sp__Rg*(sp__H2_a1 + T_0*sp__H2_a2 + sp__H2_a3*T_0**2 + sp__H2_a4*T_0**3 + sp__H2_a5*T_0**4)/sp__M_H2
     sp__cv_H2 = sp__cp_H2 - sp__R_H2
-    sp__s_H2 = sp__Rg*(sp__H2_a7 + T_0*sp__H2_a2 + sp__H2_a1*numpy.log(T_0) + (1/2)*sp__H2_a3*T_0**2 + (1/3)*sp__H2_a4*T_0**3 + (1/4)*sp__H2_a5*T_0**4)/sp__M_H2
+    sp__s_H2 = sp__Rg*(sp__H2_a7 + T_0*sp__H2_a2 + sp__H2_a1*numpy.log(T_0/sp__T_unit) + (1/2)*sp__H2_a3*T_0**2 + (1/3)*sp__H2_a4*T_0**3 + (1/4)*sp__H2_a5*T_0**4)/sp__M_H2
     sp__R_H2O = sp__Rg/sp__M_H2O
     sp__cp_H2O = sp__Rg*(sp__H2O_a1 + T_0*sp__H2O_a2 + sp__H2O_a3*T_0**2 + sp__H2O_a4*T_0**3 + sp__H2O_a5*T_0**4)/sp__M_H2O
     sp__cv_H2O = sp__cp_H2O - sp__R_H2O
-    sp__s_H2O = sp__Rg*(sp__H2O_a7 + T_0*sp__H2O_a2 + sp__H2O_a1*numpy.log(T_0) + (1/2)*sp__H2O_a3*T_0**2 + (1/3)*sp__H2O_a4*T_0**3 + (1/4)*sp__H2O_a5*T_0**4)/sp__M_H2O
+    sp__s_H2O = sp__Rg*(sp__H2O_a7 + T_0*sp__H2O_a2 + sp__H2O_a1*numpy.log(T_0/sp__T_unit) + (1/2)*sp__H2O_a3*T_0**2 + (1/3)*sp__H2O_a4*T_0**3 + (1/4)*sp__H2O_a5*T_0**4)/sp__M_H2O
     mix__gas__V__e = T_0*(-mix__gas__m1__q*sp__R_H2 - mix__gas__m2__q*sp__R_H2O)*numpy.exp((mix__gas__S__q - mix__gas__m1__q*(sp__s_H2 - (1/2)*sp__R_H2*numpy.log(T_0**2*mix__gas__m1__q**2*sp__R_H2**2/(mix__gas__V__q**2*sp__p_ref**2))) - mix__gas__m2__q*(sp__s_H2O - (1/2)*sp__R_H2O*numpy.log(T_0**2*mix__gas__m2__q**2*sp__R_H2O**2/(mix__gas__V__q**2*sp__p_ref**2))))/(mix__gas__m1__q*sp__cv_H2 + mix__gas__m2__q*sp__cv_H2O))/mix__gas__V__q
     mix__gas__S__e = T_0*numpy.exp((mix__gas__S__q - mix__gas__m1__q*(sp__s_H2 - (1/2)*sp__R_H2*numpy.log(T_0**2*mix__gas__m1__q**2*sp__R_H2**2/(mix__gas__V__q**2*sp__p_ref**2))) - mix__gas__m2__q*(sp__s_H2O - (1/2)*sp__R_H2O*numpy.log(T_0**2*mix__gas__m2__q**2*sp__R_H2O**2/(mix__gas__V__q**2*sp__p_ref**2))))/(mix__gas__m1__q*sp__cv_H2 + mix__gas__m2__q*sp__cv_H2O))
     sp__h_H2 = T_0*sp__Rg*(sp__H2_a1 + sp__H2_a6/T_0 + (1/2)*T_0*sp__H2_a2 + (1/3)*sp__H2_a3*T_0**2 + (1/4)*sp__H2_a4*T_0**3 + (1/5)*sp__H2_a5*T_0**4)/sp__M_H2
@@ -160,12 +161,12 @@ def signals(t, _X, _U, p):
     sp__cp_O2 = sp__Rg*(sp__O2_a1 + T_0*sp__O2_a2 + sp__O2_a3*T_0**2 + sp__O2_a4*T_0**3 + sp__O2_a5*T_0**4)/sp__M_O2
     sp__cv_O2 = sp__cp_O2 - sp__R_O2
     sp__h_O2 = T_0*sp__Rg*(sp__O2_a1 + sp__O2_a6/T_0 + (1/2)*T_0*sp__O2_a2 + (1/3)*sp__O2_a3*T_0**2 + (1/4)*sp__O2_a4*T_0**3 + (1/5)*sp__O2_a5*T_0**4)/sp__M_O2
-    sp__s_O2 = sp__Rg*(sp__O2_a7 + T_0*sp__O2_a2 + sp__O2_a1*numpy.log(T_0) + (1/2)*sp__O2_a3*T_0**2 + (1/3)*sp__O2_a4*T_0**3 + (1/4)*sp__O2_a5*T_0**4)/sp__M_O2
+    sp__s_O2 = sp__Rg*(sp__O2_a7 + T_0*sp__O2_a2 + sp__O2_a1*numpy.log(T_0/sp__T_unit) + (1/2)*sp__O2_a3*T_0**2 + (1/3)*sp__O2_a4*T_0**3 + (1/4)*sp__O2_a5*T_0**4)/sp__M_O2
     sp__R_N2 = sp__Rg/sp__M_N2
     sp__cp_N2 = sp__Rg*(sp__N2_a1 + T_0*sp__N2_a2 + sp__N2_a3*T_0**2 + sp__N2_a4*T_0**3 + sp__N2_a5*T_0**4)/sp__M_N2
     sp__cv_N2 = sp__cp_N2 - sp__R_N2
     sp__h_N2 = T_0*sp__Rg*(sp__N2_a1 + sp__N2_a6/T_0 + (1/2)*T_0*sp__N2_a2 + (1/3)*sp__N2_a3*T_0**2 + (1/4)*sp__N2_a4*T_0**3 + (1/5)*sp__N2_a5*T_0**4)/sp__M_N2
-    sp__s_N2 = sp__Rg*(sp__N2_a7 + T_0*sp__N2_a2 + sp__N2_a1*numpy.log(T_0) + (1/2)*sp__N2_a3*T_0**2 + (1/3)*sp__N2_a4*T_0**3 + (1/4)*sp__N2_a5*T_0**4)/sp__M_N2
+    sp__s_N2 = sp__Rg*(sp__N2_a7 + T_0*sp__N2_a2 + sp__N2_a1*numpy.log(T_0/sp__T_unit) + (1/2)*sp__N2_a3*T_0**2 + (1/3)*sp__N2_a4*T_0**3 + (1/4)*sp__N2_a5*T_0**4)/sp__M_N2
     mix__p1 = mix__gas__S__e*mix__gas__m1__q*sp__R_H2/mix__gas__V__q
     mix__p2 = mix__gas__S__e*mix__gas__m2__q*sp__R_H2O/mix__gas__V__q
     mix__w1 = mix__gas__m1__q/(mix__gas__m1__q + mix__gas__m2__q)
@@ -192,10 +193,10 @@ def energies(t, _X, _U, p):
     t = numpy.asarray(t, dtype=float)
     _X = numpy.asarray(_X, dtype=float).reshape(4, -1)
     mix__gas__V__q, mix__gas__S__q, mix__gas__m1__q, mix__gas__m2__q = _X
-    V_0, T_0, p1_0, p2_0, tau, sp__Rg, sp__p_ref, sp__M_H2, sp__M_H2O, sp__M_O2, sp__M_N2, sp__H2_a1, sp__H2_a2, sp__H2_a3, sp__H2_a4, sp__H2_a5, sp__H2_a6, sp__H2_a7, sp__H2O_a1, sp__H2O_a2, sp__H2O_a3, sp__H2O_a4, sp__H2O_a5, sp__H2O_a6, sp__H2O_a7, sp__O2_a1, sp__O2_a2, sp__O2_a3, sp__O2_a4, sp__O2_a5, sp__O2_a6, sp__O2_a7, sp__N2_a1, sp__N2_a2, sp__N2_a3, sp__N2_a4, sp__N2_a5, sp__N2_a6, sp__N2_a7 = p
+    V_0, T_0, p1_0, p2_0, tau, sp__Rg, sp__T_unit, sp__p_ref, sp__M_H2, sp__M_H2O, sp__M_O2, sp__M_N2, sp__H2_a1, sp__H2_a2, sp__H2_a3, sp__H2_a4, sp__H2_a5, sp__H2_a6, sp__H2_a7, sp__H2O_a1, sp__H2O_a2, sp__H2O_a3, sp__H2O_a4, sp__H2O_a5, sp__H2O_a6, sp__H2O_a7, sp__O2_a1, sp__O2_a2, sp__O2_a3, sp__O2_a4, sp__O2_a5, sp__O2_a6, sp__O2_a7, sp__N2_a1, sp__N2_a2, sp__N2_a3, sp__N2_a4, sp__N2_a5, sp__N2_a6, sp__N2_a7 = p
     _full = numpy.ones_like(t)
     return {
-        'mix.gas': _full * ((T_0*mix__gas__m1__q*(-sp__Rg/sp__M_H2 + sp__Rg*(sp__H2_a1 + T_0*sp__H2_a2 + sp__H2_a3*T_0**2 + sp__H2_a4*T_0**3 + sp__H2_a5*T_0**4)/sp__M_H2) + T_0*mix__gas__m2__q*(-sp__Rg/sp__M_H2O + sp__Rg*(sp__H2O_a1 + T_0*sp__H2O_a2 + sp__H2O_a3*T_0**2 + sp__H2O_a4*T_0**3 + sp__H2O_a5*T_0**4)/sp__M_H2O))*numpy.exp((mix__gas__S__q - mix__gas__m1__q*(sp__Rg*(sp__H2_a7 + T_0*sp__H2_a2 + sp__H2_a1*numpy.log(T_0) + (1/2)*sp__H2_a3*T_0**2 + (1/3)*sp__H2_a4*T_0**3 + (1/4)*sp__H2_a5*T_0**4)/sp__M_H2 - (1/2)*sp__Rg*numpy.log(T_0**2*mix__gas__m1__q**2*sp__Rg**2/(mix__gas__V__q**2*sp__M_H2**2*sp__p_ref**2))/sp__M_H2) - mix__gas__m2__q*(sp__Rg*(sp__H2O_a7 + T_0*sp__H2O_a2 + sp__H2O_a1*numpy.log(T_0) + (1/2)*sp__H2O_a3*T_0**2 + (1/3)*sp__H2O_a4*T_0**3 + (1/4)*sp__H2O_a5*T_0**4)/sp__M_H2O - (1/2)*sp__Rg*numpy.log(T_0**2*mix__gas__m2__q**2*sp__Rg**2/(mix__gas__V__q**2*sp__M_H2O**2*sp__p_ref**2))/sp__M_H2O))/(mix__gas__m1__q*(-sp__Rg/sp__M_H2 + sp__Rg*(sp__H2_a1 + T_0*sp__H2_a2 + sp__H2_a3*T_0**2 + sp__H2_a4*T_0**3 + sp__H2_a5*T_0**4)/sp__M_H2) + mix__gas__m2__q*(-sp__Rg/sp__M_H2O + sp__Rg*(sp__H2O_a1 + T_0*sp__H2O_a2 + sp__H2O_a3*T_0**2 + sp__H2O_a4*T_0**3 + sp__H2O_a5*T_0**4)/sp__M_H2O))) - T_0*mix__gas__m1__q*(-sp__Rg/sp__M_H2 + sp__Rg*(sp__H2_a1 + T_0*sp__H2_a2 + sp__H2_a3*T_0**2 + sp__H2_a4*T_0**3 + sp__H2_a5*T_0**4)/sp__M_H2) - T_0*mix__gas__m2__q*(-sp__Rg/sp__M_H2O + sp__Rg*(sp__H2O_a1 + T_0*sp__H2O_a2 + sp__H2O_a3*T_0**2 + sp__H2O_a4*T_0**3 + sp__H2O_a5*T_0**4)/sp__M_H2O) - T_0*mix__gas__m1__q*sp__Rg/sp__M_H2 - T_0*mix__gas__m2__q*sp__Rg/sp__M_H2O + T_0*mix__gas__m1__q*sp__Rg*(sp__H2_a1 + sp__H2_a6/T_0 + (1/2)*T_0*sp__H2_a2 + (1/3)*sp__H2_a3*T_0**2 + (1/4)*sp__H2_a4*T_0**3 + (1/5)*sp__H2_a5*T_0**4)/sp__M_H2 + T_0*mix__gas__m2__q*sp__Rg*(sp__H2O_a1 + sp__H2O_a6/T_0 + (1/2)*T_0*sp__H2O_a2 + (1/3)*sp__H2O_a3*T_0**2 + (1/4)*sp__H2O_a4*T_0**3 + (1/5)*sp__H2O_a5*T_0**4)/sp__M_H2O),
+        'mix.gas': _full * ((T_0*mix__gas__m1__q*(-sp__Rg/sp__M_H2 + sp__Rg*(sp__H2_a1 + T_0*sp__H2_a2 + sp__H2_a3*T_0**2 + sp__H2_a4*T_0**3 + sp__H2_a5*T_0**4)/sp__M_H2) + T_0*mix__gas__m2__q*(-sp__Rg/sp__M_H2O + sp__Rg*(sp__H2O_a1 + T_0*sp__H2O_a2 + sp__H2O_a3*T_0**2 + sp__H2O_a4*T_0**3 + sp__H2O_a5*T_0**4)/sp__M_H2O))*numpy.exp((mix__gas__S__q - mix__gas__m1__q*(sp__Rg*(sp__H2_a7 + T_0*sp__H2_a2 + sp__H2_a1*numpy.log(T_0/sp__T_unit) + (1/2)*sp__H2_a3*T_0**2 + (1/3)*sp__H2_a4*T_0**3 + (1/4)*sp__H2_a5*T_0**4)/sp__M_H2 - (1/2)*sp__Rg*numpy.log(T_0**2*mix__gas__m1__q**2*sp__Rg**2/(mix__gas__V__q**2*sp__M_H2**2*sp__p_ref**2))/sp__M_H2) - mix__gas__m2__q*(sp__Rg*(sp__H2O_a7 + T_0*sp__H2O_a2 + sp__H2O_a1*numpy.log(T_0/sp__T_unit) + (1/2)*sp__H2O_a3*T_0**2 + (1/3)*sp__H2O_a4*T_0**3 + (1/4)*sp__H2O_a5*T_0**4)/sp__M_H2O - (1/2)*sp__Rg*numpy.log(T_0**2*mix__gas__m2__q**2*sp__Rg**2/(mix__gas__V__q**2*sp__M_H2O**2*sp__p_ref**2))/sp__M_H2O))/(mix__gas__m1__q*(-sp__Rg/sp__M_H2 + sp__Rg*(sp__H2_a1 + T_0*sp__H2_a2 + sp__H2_a3*T_0**2 + sp__H2_a4*T_0**3 + sp__H2_a5*T_0**4)/sp__M_H2) + mix__gas__m2__q*(-sp__Rg/sp__M_H2O + sp__Rg*(sp__H2O_a1 + T_0*sp__H2O_a2 + sp__H2O_a3*T_0**2 + sp__H2O_a4*T_0**3 + sp__H2O_a5*T_0**4)/sp__M_H2O))) - T_0*mix__gas__m1__q*(-sp__Rg/sp__M_H2 + sp__Rg*(sp__H2_a1 + T_0*sp__H2_a2 + sp__H2_a3*T_0**2 + sp__H2_a4*T_0**3 + sp__H2_a5*T_0**4)/sp__M_H2) - T_0*mix__gas__m2__q*(-sp__Rg/sp__M_H2O + sp__Rg*(sp__H2O_a1 + T_0*sp__H2O_a2 + sp__H2O_a3*T_0**2 + sp__H2O_a4*T_0**3 + sp__H2O_a5*T_0**4)/sp__M_H2O) - T_0*mix__gas__m1__q*sp__Rg/sp__M_H2 - T_0*mix__gas__m2__q*sp__Rg/sp__M_H2O + T_0*mix__gas__m1__q*sp__Rg*(sp__H2_a1 + sp__H2_a6/T_0 + (1/2)*T_0*sp__H2_a2 + (1/3)*sp__H2_a3*T_0**2 + (1/4)*sp__H2_a4*T_0**3 + (1/5)*sp__H2_a5*T_0**4)/sp__M_H2 + T_0*mix__gas__m2__q*sp__Rg*(sp__H2O_a1 + sp__H2O_a6/T_0 + (1/2)*T_0*sp__H2O_a2 + (1/3)*sp__H2O_a3*T_0**2 + (1/4)*sp__H2O_a4*T_0**3 + (1/5)*sp__H2O_a5*T_0**4)/sp__M_H2O),
     }
 
 
@@ -206,16 +207,16 @@ def powers(t, _X, _U, p):
     _U = numpy.asarray(_U, dtype=float).reshape(1, -1)
     mix__gas__V__q, mix__gas__S__q, mix__gas__m1__q, mix__gas__m2__q = _X
     dVdt, = _U
-    V_0, T_0, p1_0, p2_0, tau, sp__Rg, sp__p_ref, sp__M_H2, sp__M_H2O, sp__M_O2, sp__M_N2, sp__H2_a1, sp__H2_a2, sp__H2_a3, sp__H2_a4, sp__H2_a5, sp__H2_a6, sp__H2_a7, sp__H2O_a1, sp__H2O_a2, sp__H2O_a3, sp__H2O_a4, sp__H2O_a5, sp__H2O_a6, sp__H2O_a7, sp__O2_a1, sp__O2_a2, sp__O2_a3, sp__O2_a4, sp__O2_a5, sp__O2_a6, sp__O2_a7, sp__N2_a1, sp__N2_a2, sp__N2_a3, sp__N2_a4, sp__N2_a5, sp__N2_a6, sp__N2_a7 = p
+    V_0, T_0, p1_0, p2_0, tau, sp__Rg, sp__T_unit, sp__p_ref, sp__M_H2, sp__M_H2O, sp__M_O2, sp__M_N2, sp__H2_a1, sp__H2_a2, sp__H2_a3, sp__H2_a4, sp__H2_a5, sp__H2_a6, sp__H2_a7, sp__H2O_a1, sp__H2O_a2, sp__H2O_a3, sp__H2O_a4, sp__H2O_a5, sp__H2O_a6, sp__H2O_a7, sp__O2_a1, sp__O2_a2, sp__O2_a3, sp__O2_a4, sp__O2_a5, sp__O2_a6, sp__O2_a7, sp__N2_a1, sp__N2_a2, sp__N2_a3, sp__N2_a4, sp__N2_a5, sp__N2_a6, sp__N2_a7 = p
     _full = numpy.ones_like(t)
     sp__R_H2 = sp__Rg/sp__M_H2
     sp__cp_H2 = sp__Rg*(sp__H2_a1 + T_0*sp__H2_a2 + sp__H2_a3*T_0**2 + sp__H2_a4*T_0**3 + sp__H2_a5*T_0**4)/sp__M_H2
     sp__cv_H2 = sp__cp_H2 - sp__R_H2
-    sp__s_H2 = sp__Rg*(sp__H2_a7 + T_0*sp__H2_a2 + sp__H2_a1*numpy.log(T_0) + (1/2)*sp__H2_a3*T_0**2 + (1/3)*sp__H2_a4*T_0**3 + (1/4)*sp__H2_a5*T_0**4)/sp__M_H2
+    sp__s_H2 = sp__Rg*(sp__H2_a7 + T_0*sp__H2_a2 + sp__H2_a1*numpy.log(T_0/sp__T_unit) + (1/2)*sp__H2_a3*T_0**2 + (1/3)*sp__H2_a4*T_0**3 + (1/4)*sp__H2_a5*T_0**4)/sp__M_H2
     sp__R_H2O = sp__Rg/sp__M_H2O
     sp__cp_H2O = sp__Rg*(sp__H2O_a1 + T_0*sp__H2O_a2 + sp__H2O_a3*T_0**2 + sp__H2O_a4*T_0**3 + sp__H2O_a5*T_0**4)/sp__M_H2O
     sp__cv_H2O = sp__cp_H2O - sp__R_H2O
-    sp__s_H2O = sp__Rg*(sp__H2O_a7 + T_0*sp__H2O_a2 + sp__H2O_a1*numpy.log(T_0) + (1/2)*sp__H2O_a3*T_0**2 + (1/3)*sp__H2O_a4*T_0**3 + (1/4)*sp__H2O_a5*T_0**4)/sp__M_H2O
+    sp__s_H2O = sp__Rg*(sp__H2O_a7 + T_0*sp__H2O_a2 + sp__H2O_a1*numpy.log(T_0/sp__T_unit) + (1/2)*sp__H2O_a3*T_0**2 + (1/3)*sp__H2O_a4*T_0**3 + (1/4)*sp__H2O_a5*T_0**4)/sp__M_H2O
     mix__gas__V__e = T_0*(-mix__gas__m1__q*sp__R_H2 - mix__gas__m2__q*sp__R_H2O)*numpy.exp((mix__gas__S__q - mix__gas__m1__q*(sp__s_H2 - (1/2)*sp__R_H2*numpy.log(T_0**2*mix__gas__m1__q**2*sp__R_H2**2/(mix__gas__V__q**2*sp__p_ref**2))) - mix__gas__m2__q*(sp__s_H2O - (1/2)*sp__R_H2O*numpy.log(T_0**2*mix__gas__m2__q**2*sp__R_H2O**2/(mix__gas__V__q**2*sp__p_ref**2))))/(mix__gas__m1__q*sp__cv_H2 + mix__gas__m2__q*sp__cv_H2O))/mix__gas__V__q
     return {
         'piston': _full * (dVdt*mix__gas__V__e),
@@ -236,15 +237,15 @@ def audit_jac_values(t, x, u, p):
     """∂(supplied, dissipated power)/∂x: the nonzero entries in the CSC order of AUDIT_JAC_INDPTR, AUDIT_JAC_INDICES."""
     mix__gas__V__q, mix__gas__S__q, mix__gas__m1__q, mix__gas__m2__q = x
     dVdt, = u
-    _, T_0, _, _, _, sp__Rg, sp__p_ref, sp__M_H2, sp__M_H2O, _, _, sp__H2_a1, sp__H2_a2, sp__H2_a3, sp__H2_a4, sp__H2_a5, _, sp__H2_a7, sp__H2O_a1, sp__H2O_a2, sp__H2O_a3, sp__H2O_a4, sp__H2O_a5, _, sp__H2O_a7, _, _, _, _, _, _, _, _, _, _, _, _, _, _ = p
+    _, T_0, _, _, _, sp__Rg, sp__T_unit, sp__p_ref, sp__M_H2, sp__M_H2O, _, _, sp__H2_a1, sp__H2_a2, sp__H2_a3, sp__H2_a4, sp__H2_a5, _, sp__H2_a7, sp__H2O_a1, sp__H2O_a2, sp__H2O_a3, sp__H2O_a4, sp__H2O_a5, _, sp__H2O_a7, _, _, _, _, _, _, _, _, _, _, _, _, _, _ = p
     sp__R_H2 = sp__Rg/sp__M_H2
     sp__cp_H2 = sp__Rg*(sp__H2_a1 + T_0*sp__H2_a2 + sp__H2_a3*T_0**2 + sp__H2_a4*T_0**3 + sp__H2_a5*T_0**4)/sp__M_H2
     sp__cv_H2 = sp__cp_H2 - sp__R_H2
-    sp__s_H2 = sp__Rg*(sp__H2_a7 + T_0*sp__H2_a2 + sp__H2_a1*math.log(T_0) + (1/2)*sp__H2_a3*T_0**2 + (1/3)*sp__H2_a4*T_0**3 + (1/4)*sp__H2_a5*T_0**4)/sp__M_H2
+    sp__s_H2 = sp__Rg*(sp__H2_a7 + T_0*sp__H2_a2 + sp__H2_a1*math.log(T_0/sp__T_unit) + (1/2)*sp__H2_a3*T_0**2 + (1/3)*sp__H2_a4*T_0**3 + (1/4)*sp__H2_a5*T_0**4)/sp__M_H2
     sp__R_H2O = sp__Rg/sp__M_H2O
     sp__cp_H2O = sp__Rg*(sp__H2O_a1 + T_0*sp__H2O_a2 + sp__H2O_a3*T_0**2 + sp__H2O_a4*T_0**3 + sp__H2O_a5*T_0**4)/sp__M_H2O
     sp__cv_H2O = sp__cp_H2O - sp__R_H2O
-    sp__s_H2O = sp__Rg*(sp__H2O_a7 + T_0*sp__H2O_a2 + sp__H2O_a1*math.log(T_0) + (1/2)*sp__H2O_a3*T_0**2 + (1/3)*sp__H2O_a4*T_0**3 + (1/4)*sp__H2O_a5*T_0**4)/sp__M_H2O
+    sp__s_H2O = sp__Rg*(sp__H2O_a7 + T_0*sp__H2O_a2 + sp__H2O_a1*math.log(T_0/sp__T_unit) + (1/2)*sp__H2O_a3*T_0**2 + (1/3)*sp__H2O_a4*T_0**3 + (1/4)*sp__H2O_a5*T_0**4)/sp__M_H2O
     _d0_mix__gas__V__e = -T_0*(-mix__gas__m1__q*sp__R_H2 - mix__gas__m2__q*sp__R_H2O)*math.exp((mix__gas__S__q - mix__gas__m1__q*(sp__s_H2 - (1/2)*sp__R_H2*math.log(T_0**2*mix__gas__m1__q**2*sp__R_H2**2/(mix__gas__V__q**2*sp__p_ref**2))) - mix__gas__m2__q*(sp__s_H2O - (1/2)*sp__R_H2O*math.log(T_0**2*mix__gas__m2__q**2*sp__R_H2O**2/(mix__gas__V__q**2*sp__p_ref**2))))/(mix__gas__m1__q*sp__cv_H2 + mix__gas__m2__q*sp__cv_H2O))/mix__gas__V__q**2 + T_0*(-mix__gas__m1__q*sp__R_H2 - mix__gas__m2__q*sp__R_H2O)*(-mix__gas__m1__q*sp__R_H2/mix__gas__V__q - mix__gas__m2__q*sp__R_H2O/mix__gas__V__q)*math.exp((mix__gas__S__q - mix__gas__m1__q*(sp__s_H2 - (1/2)*sp__R_H2*math.log(T_0**2*mix__gas__m1__q**2*sp__R_H2**2/(mix__gas__V__q**2*sp__p_ref**2))) - mix__gas__m2__q*(sp__s_H2O - (1/2)*sp__R_H2O*math.log(T_0**2*mix__gas__m2__q**2*sp__R_H2O**2/(mix__gas__V__q**2*sp__p_ref**2))))/(mix__gas__m1__q*sp__cv_H2 + mix__gas__m2__q*sp__cv_H2O))/(mix__gas__V__q*(mix__gas__m1__q*sp__cv_H2 + mix__gas__m2__q*sp__cv_H2O))
     _d1_mix__gas__V__e = T_0*(-mix__gas__m1__q*sp__R_H2 - mix__gas__m2__q*sp__R_H2O)*math.exp((mix__gas__S__q - mix__gas__m1__q*(sp__s_H2 - (1/2)*sp__R_H2*math.log(T_0**2*mix__gas__m1__q**2*sp__R_H2**2/(mix__gas__V__q**2*sp__p_ref**2))) - mix__gas__m2__q*(sp__s_H2O - (1/2)*sp__R_H2O*math.log(T_0**2*mix__gas__m2__q**2*sp__R_H2O**2/(mix__gas__V__q**2*sp__p_ref**2))))/(mix__gas__m1__q*sp__cv_H2 + mix__gas__m2__q*sp__cv_H2O))/(mix__gas__V__q*(mix__gas__m1__q*sp__cv_H2 + mix__gas__m2__q*sp__cv_H2O))
     _d2_mix__gas__V__e = -T_0*sp__R_H2*math.exp((mix__gas__S__q - mix__gas__m1__q*(sp__s_H2 - (1/2)*sp__R_H2*math.log(T_0**2*mix__gas__m1__q**2*sp__R_H2**2/(mix__gas__V__q**2*sp__p_ref**2))) - mix__gas__m2__q*(sp__s_H2O - (1/2)*sp__R_H2O*math.log(T_0**2*mix__gas__m2__q**2*sp__R_H2O**2/(mix__gas__V__q**2*sp__p_ref**2))))/(mix__gas__m1__q*sp__cv_H2 + mix__gas__m2__q*sp__cv_H2O))/mix__gas__V__q + T_0*((sp__R_H2 - sp__s_H2 + (1/2)*sp__R_H2*math.log(T_0**2*mix__gas__m1__q**2*sp__R_H2**2/(mix__gas__V__q**2*sp__p_ref**2)))/(mix__gas__m1__q*sp__cv_H2 + mix__gas__m2__q*sp__cv_H2O) - sp__cv_H2*(mix__gas__S__q - mix__gas__m1__q*(sp__s_H2 - (1/2)*sp__R_H2*math.log(T_0**2*mix__gas__m1__q**2*sp__R_H2**2/(mix__gas__V__q**2*sp__p_ref**2))) - mix__gas__m2__q*(sp__s_H2O - (1/2)*sp__R_H2O*math.log(T_0**2*mix__gas__m2__q**2*sp__R_H2O**2/(mix__gas__V__q**2*sp__p_ref**2))))/(mix__gas__m1__q*sp__cv_H2 + mix__gas__m2__q*sp__cv_H2O)**2)*(-mix__gas__m1__q*sp__R_H2 - mix__gas__m2__q*sp__R_H2O)*math.exp((mix__gas__S__q - mix__gas__m1__q*(sp__s_H2 - (1/2)*sp__R_H2*math.log(T_0**2*mix__gas__m1__q**2*sp__R_H2**2/(mix__gas__V__q**2*sp__p_ref**2))) - mix__gas__m2__q*(sp__s_H2O - (1/2)*sp__R_H2O*math.log(T_0**2*mix__gas__m2__q**2*sp__R_H2O**2/(mix__gas__V__q**2*sp__p_ref**2))))/(mix__gas__m1__q*sp__cv_H2 + mix__gas__m2__q*sp__cv_H2O))/mix__gas__V__q
@@ -266,15 +267,15 @@ def audit_powers(t, x, u, p):
     """(total power supplied by sources, total power dissipated by R elements)."""
     mix__gas__V__q, mix__gas__S__q, mix__gas__m1__q, mix__gas__m2__q = x
     dVdt, = u
-    _, T_0, _, _, _, sp__Rg, sp__p_ref, sp__M_H2, sp__M_H2O, _, _, sp__H2_a1, sp__H2_a2, sp__H2_a3, sp__H2_a4, sp__H2_a5, _, sp__H2_a7, sp__H2O_a1, sp__H2O_a2, sp__H2O_a3, sp__H2O_a4, sp__H2O_a5, _, sp__H2O_a7, _, _, _, _, _, _, _, _, _, _, _, _, _, _ = p
+    _, T_0, _, _, _, sp__Rg, sp__T_unit, sp__p_ref, sp__M_H2, sp__M_H2O, _, _, sp__H2_a1, sp__H2_a2, sp__H2_a3, sp__H2_a4, sp__H2_a5, _, sp__H2_a7, sp__H2O_a1, sp__H2O_a2, sp__H2O_a3, sp__H2O_a4, sp__H2O_a5, _, sp__H2O_a7, _, _, _, _, _, _, _, _, _, _, _, _, _, _ = p
     sp__R_H2 = sp__Rg/sp__M_H2
     sp__cp_H2 = sp__Rg*(sp__H2_a1 + T_0*sp__H2_a2 + sp__H2_a3*T_0**2 + sp__H2_a4*T_0**3 + sp__H2_a5*T_0**4)/sp__M_H2
     sp__cv_H2 = sp__cp_H2 - sp__R_H2
-    sp__s_H2 = sp__Rg*(sp__H2_a7 + T_0*sp__H2_a2 + sp__H2_a1*math.log(T_0) + (1/2)*sp__H2_a3*T_0**2 + (1/3)*sp__H2_a4*T_0**3 + (1/4)*sp__H2_a5*T_0**4)/sp__M_H2
+    sp__s_H2 = sp__Rg*(sp__H2_a7 + T_0*sp__H2_a2 + sp__H2_a1*math.log(T_0/sp__T_unit) + (1/2)*sp__H2_a3*T_0**2 + (1/3)*sp__H2_a4*T_0**3 + (1/4)*sp__H2_a5*T_0**4)/sp__M_H2
     sp__R_H2O = sp__Rg/sp__M_H2O
     sp__cp_H2O = sp__Rg*(sp__H2O_a1 + T_0*sp__H2O_a2 + sp__H2O_a3*T_0**2 + sp__H2O_a4*T_0**3 + sp__H2O_a5*T_0**4)/sp__M_H2O
     sp__cv_H2O = sp__cp_H2O - sp__R_H2O
-    sp__s_H2O = sp__Rg*(sp__H2O_a7 + T_0*sp__H2O_a2 + sp__H2O_a1*math.log(T_0) + (1/2)*sp__H2O_a3*T_0**2 + (1/3)*sp__H2O_a4*T_0**3 + (1/4)*sp__H2O_a5*T_0**4)/sp__M_H2O
+    sp__s_H2O = sp__Rg*(sp__H2O_a7 + T_0*sp__H2O_a2 + sp__H2O_a1*math.log(T_0/sp__T_unit) + (1/2)*sp__H2O_a3*T_0**2 + (1/3)*sp__H2O_a4*T_0**3 + (1/4)*sp__H2O_a5*T_0**4)/sp__M_H2O
     mix__gas__V__e = T_0*(-mix__gas__m1__q*sp__R_H2 - mix__gas__m2__q*sp__R_H2O)*math.exp((mix__gas__S__q - mix__gas__m1__q*(sp__s_H2 - (1/2)*sp__R_H2*math.log(T_0**2*mix__gas__m1__q**2*sp__R_H2**2/(mix__gas__V__q**2*sp__p_ref**2))) - mix__gas__m2__q*(sp__s_H2O - (1/2)*sp__R_H2O*math.log(T_0**2*mix__gas__m2__q**2*sp__R_H2O**2/(mix__gas__V__q**2*sp__p_ref**2))))/(mix__gas__m1__q*sp__cv_H2 + mix__gas__m2__q*sp__cv_H2O))/mix__gas__V__q
     return (dVdt*mix__gas__V__e, 0)
 
