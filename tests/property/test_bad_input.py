@@ -13,6 +13,7 @@ import tempfile
 from pathlib import Path
 
 import pytest
+from model_subset import per_model
 import yaml
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
@@ -31,7 +32,8 @@ CLI_SETTINGS = settings(SETTINGS, max_examples=40)
 
 def _valid_models() -> dict[str, str]:
     out = {}
-    for p in sorted((ROOT / "models").rglob("*.yaml")):
+    # the representative models in the quick run, every model with --slow (tests/model_subset.py)
+    for p in per_model(sorted((ROOT / "models").rglob("*.yaml"))):
         if p.name.startswith("_") or not _looks_like_model(p):
             continue
         text = p.read_text(encoding="utf-8")
