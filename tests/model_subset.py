@@ -5,7 +5,8 @@ simulated by several parametrised tests. With about a hundred models those famil
 most of the suite's time, so the quick default run takes a representative subset: one or
 two models of each feature (linear and nonlinear laws, implicit loops, derivative
 causality, controllers and events, tyre laws, fields, pseudo bond graphs, hierarchy,
-multibonds, RS elements). `--slow` (CI) and BGC_TESTS_ALL_MODELS=1 run every model.
+multibonds, RS elements). `--slow` (CI) and BGC_TESTS_ALL_MODELS=1 run every model;
+BGC_TESTS_MODELS=stem,stem runs the named ones (to look into one model's failure).
 """
 from __future__ import annotations
 
@@ -37,7 +38,8 @@ def _scenario_model_stem(path: Path) -> str:
 def per_model(files, scenarios: bool = False) -> list:
     """files, or the representative ones among them in the quick run (a scenario by its model)."""
     files = list(files)
-    if all_models():
+    named = {s.strip() for s in os.environ.get("BGC_TESTS_MODELS", "").split(",") if s.strip()}
+    if all_models() and not named:
         return files
     key = _scenario_model_stem if scenarios else (lambda f: Path(f).stem)
-    return [f for f in files if key(Path(f)) in REPRESENTATIVE]
+    return [f for f in files if key(Path(f)) in (named or REPRESENTATIVE)]

@@ -89,7 +89,7 @@ def _point(mod, rng):
     return float(rng.uniform(0.0, 2.0)), x, u, p
 
 
-def _close(got, want, what, blocks: bool, rel: float | None = None):
+def _close(got, want, what, blocks: bool, rel: float | None = None, atol: float = 1e-12):
     """Equal to rounding. The C and Python evaluate the same sorted assignments, but
     sympy.cse regroups products and sums, so results differ by a few ulps of the largest
     term: 1e-12 relative to the vector's largest entry (plus 1e-12 absolute) is ~5000 ulps.
@@ -104,7 +104,7 @@ def _close(got, want, what, blocks: bool, rel: float | None = None):
     finite = np.isfinite(want)
     scale = np.max(np.abs(want[finite])) if finite.any() else 0.0
     rel = rel if rel is not None else (1e-9 if blocks else 1e-12)
-    tol = rel * (np.abs(want) + scale) + 1e-12
+    tol = rel * (np.abs(want) + scale) + atol
     bad = finite & ~(np.abs(got - want) <= tol)
     assert not bad.any(), f"{what}: " + "; ".join(f"[{i}] C {got[i]!r} vs Python {want[i]!r}"
                                                    for i in np.flatnonzero(bad)[:5])
@@ -142,7 +142,9 @@ def test_c_agrees_with_python_module(path, built):
         en = mod.energies(t, x, u, P)
         _close(cm.energies(t, x, u, p), [float(np.ravel(en[k])[0]) for k in mod.ENERGIES], "energies", blocks)
         pw = mod.powers(t, x, u, P)
-        _close(cm.powers(t, x, u, p), [float(np.ravel(pw[k])[0]) for k in pw], "powers", blocks)
+        # an R-field's power is the sum of its port powers, which cancel when it conserves power
+        # (gas convection: μ·ṁ terms of ~1e3 W at the random states leave ~1e-11 W of rounding)
+        _close(cm.powers(t, x, u, p), [float(np.ravel(pw[k])[0]) for k in pw], "powers", blocks, atol=1e-10)
         _close(cm.audit_powers(t, x, u, p), mod.audit_powers(t, X, U, P), "audit_powers", blocks)
         if hasattr(mod, "audit_jac"):
             # the dissipated row sums port powers of energy-conserving fields (heat conduction,

@@ -38,8 +38,12 @@ IDS = [f.relative_to(MODELS).as_posix() for f in MODEL_FILES]
 # convection fields compute partial pressures as exp((μ − μ°(T))/(R T)) from chemical
 # potentials of ~1e7 J/kg, and at a random state T is far below any gas temperature, so the
 # rounding of μ − μ° is amplified without bound; double and 30-digit results then differ
-# by more than the rounding tolerance. Known, not hidden: a strict xfail.
-ILL_CONDITIONED_AT_RANDOM_STATES = {"fuelcell/sofc_cell.yaml"}
+# by more than the rounding tolerance. Such a model is listed here as a strict xfail; since
+# the species entropies are written on ln(T/1 K) the SOFC passes at this file's random points.
+ILL_CONDITIONED_AT_RANDOM_STATES: set[str] = set()
+# the same amplification in the recorded signals of the SOFC's convection fields (the
+# entropy flows carried with the upstream state): 30-digit and double differ by ~1e-8
+SIGNALS_ILL_CONDITIONED_AT_RANDOM_STATES = {"fuelcell/sofc_cell.yaml"}
 QUARTER_CAR = MODELS / "quarter_car.yaml"
 
 
@@ -522,7 +526,9 @@ def test_signals_vectorised_equals_scalar(path, modules):
             assert vec[name][k] == pytest.approx(v[0], rel=1e-12, abs=1e-300, nan_ok=True), (name, k)
 
 
-@pytest.mark.parametrize("path", MODEL_FILES, ids=IDS)
+@pytest.mark.parametrize("path", [pytest.param(f, marks=pytest.mark.xfail(
+    strict=True, reason="signals ill-conditioned at the random states"))
+    if i in SIGNALS_ILL_CONDITIONED_AT_RANDOM_STATES else f for f, i in zip(MODEL_FILES, IDS)], ids=IDS)
 def test_signals_follow_the_sorted_causal_equations(path, modules):
     """Each recorded signal equals its sorted causal equation evaluated step by step
     (each assignment uses only earlier targets), in 30-digit arithmetic."""
