@@ -175,7 +175,9 @@ def test_start_up_settles_to_a_steady_no_load_speed(run_scenario):
     printed in the report); in the steady state every cylinder runs the same P-V
     loop (peak pressures within 1 % of each other) with a peak pressure of 20-60 bar
     (the chapter: about 40 bar at no load; its engine data are lost); the energy
-    audit of the true-power part closes to 1e-6 of the energy supplied."""
+    audit of the true-power part closes to 1e-6 of its largest energy flow (supplied,
+    dissipated or handed to the pseudo parts: the true part's own supply is the small
+    starter work, the gas hands it ~10³ times more)."""
     r = run_scenario("engine/v8_start.yaml")
     t, w = r.time, sig(r, "flywheel.f")
     last = w[t > t[-1] - 0.1].mean()
@@ -190,7 +192,8 @@ def test_start_up_settles_to_a_steady_no_load_speed(run_scenario):
     assert np.max(np.abs(peaks / peaks.mean() - 1)) < 0.01
     assert 20e5 < peaks.mean() < 60e5
     bal = r.energy_balance
-    assert abs(bal["residual"]) < 1e-6 * abs(bal["supplied"])
+    scale = max(abs(bal[k]) for k in ("supplied", "dissipated", "to_pseudo") if k in bal)
+    assert abs(bal["residual"]) < 1e-6 * scale
 
 
 def test_peak_pressure_falls_with_the_charge_as_the_unloaded_engine_speeds_up(start):
