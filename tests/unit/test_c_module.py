@@ -97,6 +97,7 @@ def _close(got, want, what, blocks: bool, rel: float | None = None, atol: float 
     from different warm starts, so the roots agree to about that: 1e-9 there."""
     got, want = np.asarray(got, dtype=float), np.asarray(want, dtype=float)
     assert got.shape == want.shape, (what, got.shape, want.shape)
+    got, want = got.ravel(), want.ravel()   # a matrix (audit_jac) is compared entry by entry
     if not got.size:
         return
     same_nan = np.isnan(got) == np.isnan(want)
@@ -145,13 +146,15 @@ def test_c_agrees_with_python_module(path, built):
         # an R-field's power is the sum of its port powers, which cancel when it conserves power
         # (gas convection: μ·ṁ terms of ~1e3 W at the random states leave ~1e-11 W of rounding)
         _close(cm.powers(t, x, u, p), [float(np.ravel(pw[k])[0]) for k in pw], "powers", blocks, atol=1e-10)
-        _close(cm.audit_powers(t, x, u, p), mod.audit_powers(t, X, U, P), "audit_powers", blocks)
+        _close(cm.audit_powers(t, x, u, p), mod.audit_powers(t, X, U, P), "audit_powers", blocks, atol=1e-10)
         if hasattr(mod, "audit_jac"):
             # the dissipated row sums port powers of energy-conserving fields (heat conduction,
             # Ṡ_a T_a + Ṡ_b T_b = 0) whose terms cancel: its rounding is that of terms up to
             # 1e4 times the row's largest entry, hence 1e-10 (still far below any real error)
+            # (gas convection: derivatives of μ·ṁ port powers of ~1e3 W that cancel leave ~1e-10
+            # absolute, hence the floor of 1e-9)
             _close(cm.audit_jac(t, x, u, p), mod.audit_jac(t, X, U, P), "audit_jac", blocks,
-                   rel=max(1e-10, 1e-9 if blocks else 0.0))
+                   rel=max(1e-10, 1e-9 if blocks else 0.0), atol=1e-9)
         if mod.EVENTS:
             _close(cm.event_guards(t, x, u, p), mod.event_guards(t, X, U, P), "event_guards", blocks)
             for k, (_, _, targets) in enumerate(mod.EVENTS):
