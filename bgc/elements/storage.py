@@ -100,8 +100,7 @@ def _agrees_with_quadrature(integrand, result, s, lo, hi, samples: int = 12) -> 
     import math
     import random
     from scipy.integrate import quad
-    free = sorted(integrand.free_symbols | result.free_symbols - {s}, key=str)
-    free = [x for x in free if x != s]
+    free = sorted((integrand.free_symbols | result.free_symbols) - {s}, key=str)
     rng = random.Random(0)
     limit_symbols = sp.sympify(hi).free_symbols
     f = sp.lambdify([s, *free], integrand, modules=["math"])
