@@ -1,7 +1,15 @@
 """Shared pytest configuration for the bgc test suite."""
 from __future__ import annotations
 
-import pytest
+import os
+
+# One BLAS thread: the suite's matrices are small (4x4 to a few hundred), where OpenBLAS's
+# thread pool costs more than it gains, and on a loaded 2-core machine its spinning threads
+# made a 4x4 expm 40x slower. Set before numpy is first imported (subprocesses inherit it).
+for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_var, "1")
+
+import pytest  # noqa: E402
 
 
 # ----------------------------------------------------------------- options
@@ -27,7 +35,6 @@ def pytest_configure(config):
     # the per-model test families (tests/model_subset.py) run every model with --slow; set
     # before the test modules are imported, as they parametrise at import
     if runs_slow_tests(config):
-        import os
         os.environ["BGC_TESTS_ALL_MODELS"] = "1"
 
 
