@@ -13,7 +13,7 @@ import tempfile
 from pathlib import Path
 
 import pytest
-from model_subset import per_model
+from model_subset import all_models, per_model
 import yaml
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
@@ -28,6 +28,9 @@ ROOT = Path(__file__).resolve().parents[2]
 SETTINGS = settings(max_examples=150, deadline=None, derandomize=True, database=None,
                     suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
 CLI_SETTINGS = settings(SETTINGS, max_examples=40)
+# a round trip re-checks a whole valid model per example: 40 cover the quick run's ~18 models
+# in their 9 layouts about once each; --slow draws 150 over every model
+ROUND_TRIP_SETTINGS = settings(SETTINGS, max_examples=150 if all_models() else 40)
 
 
 def _valid_models() -> dict[str, str]:
@@ -274,7 +277,7 @@ def test_mutated_models_never_raise(case):
     check_report(name, text)
 
 
-@SETTINGS
+@ROUND_TRIP_SETTINGS
 @given(st.sampled_from(sorted(MODELS)), st.data())
 def test_re_dumped_models_stay_valid(name, data):
     """Round trip through PyYAML's dumper (another layout of the same data): still valid."""

@@ -17,6 +17,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from compiled_models import generated
 from model_subset import per_model
 
 import bgc
@@ -48,11 +49,11 @@ pytestmark = pytest.mark.skipif(GCC is None, reason="gcc is not installed")
 
 @lru_cache(maxsize=None)
 def _compiled(path: Path):
-    try:
-        se = bgc.compile_model(path)
-    except ModelError as exc:
-        return exc
-    return se, generate_module(se, source_file=path.name), generate_c(se, source_file=path.name)
+    got = generated(path)   # the session's one compile of the model (tests/compiled_models.py)
+    if isinstance(got, ModelError):
+        return got
+    se, gm = got
+    return se, gm, generate_c(se, source_file=path.name)
 
 
 @pytest.fixture(scope="module")

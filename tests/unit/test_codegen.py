@@ -12,11 +12,11 @@ import re
 import subprocess
 import sys
 import textwrap
-from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
 import pytest
+from compiled_models import generated
 from model_subset import per_model
 import sympy as sp
 
@@ -47,14 +47,9 @@ SIGNALS_ILL_CONDITIONED_AT_RANDOM_STATES = {"fuelcell/sofc_cell.yaml"}
 QUARTER_CAR = MODELS / "quarter_car.yaml"
 
 
-@lru_cache(maxsize=None)
 def _compiled(path: Path):
-    """(StateEquations, GeneratedModule), or the ModelError bgc raised."""
-    try:
-        se = bgc.compile_model(path)
-    except ModelError as exc:
-        return exc
-    return se, generate_module(se, model_sha256=sha256_file(path), source_file=path.name)
+    """(StateEquations, GeneratedModule), or the ModelError bgc raised (shared per session)."""
+    return generated(path)
 
 
 def _require(path: Path):
