@@ -715,6 +715,34 @@ def test_cache_regenerates_a_damaged_entry(tmp_path, monkeypatch):
     assert load_generated(model)[2] is True
 
 
+def test_cache_keeps_the_code_object_beside_the_module(tmp_path, monkeypatch):
+    # the interpreter writes no .pyc when PYTHONDONTWRITEBYTECODE is set: bgc keeps its own
+    monkeypatch.setenv("BGC_CACHE_DIR", str(tmp_path / "cache"))
+    model = tmp_path / "qc.yaml"
+    model.write_bytes(QUARTER_CAR.read_bytes())
+    load_generated(model)
+    (entry,) = (tmp_path / "cache").glob("*.py")
+    (code_file,) = (tmp_path / "cache").glob("*.code")
+    assert code_file.name == f"{entry.name}.{sys.implementation.cache_tag}.code"
+
+    def no_compile(*args, **kwargs):
+        raise AssertionError("compiled although the cached code object matches")
+
+    monkeypatch.setattr(cache, "compile", no_compile, raising=False)
+    mod, _, hit = load_generated(model)
+    assert hit and mod.MODEL == "quarter_car" and mod.__file__ == str(entry)
+    monkeypatch.undo()
+    monkeypatch.setenv("BGC_CACHE_DIR", str(tmp_path / "cache"))
+    # a code object made from other source is not used (keyed by the source's hash) ...
+    entry.write_text(entry.read_text(encoding="utf-8").replace("MODEL = 'quarter_car'", "MODEL = 'edited'"),
+                     encoding="utf-8")
+    assert load_generated(model)[0].MODEL == "edited"
+    # ... and a damaged one is compiled again and replaced
+    code_file.write_bytes(code_file.read_bytes()[:40] + b"garbage")
+    assert load_generated(model)[0].MODEL == "edited"
+    assert cache.compiled_code(entry) is not None and b"garbage" not in code_file.read_bytes()
+
+
 def test_cache_dir_environment(monkeypatch, tmp_path):
     monkeypatch.setenv("BGC_CACHE_DIR", str(tmp_path / "a"))
     assert cache.cache_dir() == tmp_path / "a"
