@@ -73,6 +73,61 @@ class FiredEvent:
     d_after: tuple
 
 
+_MAX_SAMPLES = 10_000_001   # per controller; scenario limits refuse far longer runs first
+
+
+def _round12(ts: np.ndarray) -> np.ndarray:
+    """round(t, 12) of every entry, equal to Python's (correctly rounded) round.
+
+    numpy's rint(t·1e12)/1e12 gives the double nearest to k·1e-12, as Python does, whenever
+    k is the right integer; it can only be wrong when t·1e12 lies within its rounding error of
+    a half-integer, or is too large for the product to carry the fraction. Those (rare)
+    entries are rounded by Python."""
+    scaled = ts * 1e12
+    k = np.rint(scaled)
+    out = k / 1e12
+    unsure = (np.abs(np.abs(scaled - k) - 0.5) <= 4.0 * np.spacing(np.abs(scaled))) | (np.abs(scaled) >= 2.0 ** 52)
+    for i in np.flatnonzero(unsure).tolist():
+        out[i] = round(float(ts[i]), 12)
+    return out
+
+
+def sample_schedule(controllers, t0: float, t_end: float) -> dict[float, tuple[int, ...]]:
+    """Sample times (rounded to 1e-12 s, the key `Hybrid.sample` looks up) -> the controllers due.
+
+    Controller k samples at t0 + offset + j·period for j = 0, 1, ... up to t_end (within 1e-12
+    relative); times are computed as that sum so that they equal the scalar formula bit for bit.
+    Built with numpy: a Python loop cost ~7 ms per 10 000 samples."""
+    limit = t_end + 1e-12 * max(1.0, abs(t_end))
+    times, owners = [], []
+    for k, (_, period, offset, _) in enumerate(controllers):
+        start = t0 + offset
+        if start > limit:
+            continue
+        n = min(int((limit - start) / period) + 2, _MAX_SAMPLES) if period > 0 else 1
+        ts = start + np.arange(n, dtype=np.float64) * period
+        ts = ts[:int(np.searchsorted(ts, limit, side="right"))]
+        times.append(ts)
+        owners.append(k)
+    if not times:
+        return {}
+    if len(times) == 1:
+        return dict.fromkeys(_round12(times[0]).tolist(), (owners[0],))
+    if len(controllers) > 62:   # beyond a bit mask: group in Python
+        samples: dict[float, list[int]] = {}
+        for k, ts in zip(owners, times):
+            for key in _round12(ts).tolist():
+                samples.setdefault(key, []).append(k)
+        return {key: tuple(ks) for key, ks in sorted(samples.items())}
+    keys = np.concatenate([_round12(ts) for ts in times])
+    masks = np.concatenate([np.full(len(ts), 1 << k, dtype=np.int64) for k, ts in zip(owners, times)])
+    unique, inverse = np.unique(keys, return_inverse=True)
+    due = np.zeros(len(unique), dtype=np.int64)
+    np.bitwise_or.at(due, inverse, masks)
+    groups = {m: tuple(k for k in owners if m >> k & 1) for m in set(due.tolist())}
+    return dict(zip(unique.tolist(), map(groups.__getitem__, due.tolist())))
+
+
 class Hybrid:
     """Discrete variables of a generated module, with its sampled controllers and events.
 
@@ -89,17 +144,7 @@ class Hybrid:
         self.names = tuple(getattr(mod, "DISCRETE", ()))
         self.updates = [getattr(mod, f"update_{k}") for k in range(len(getattr(mod, "CONTROLLERS", ())))]
         self.events = tuple(getattr(mod, "EVENTS", ()))
-        self.samples: dict[float, list[int]] = {}
-        for k, (_, period, offset, _) in enumerate(getattr(mod, "CONTROLLERS", ())):
-            j = 0
-            while True:
-                ts = t0 + offset + j * period
-                if ts > t_end + 1e-12 * max(1.0, abs(t_end)):
-                    break
-                self.samples.setdefault(round(ts, 12), []).append(k)
-                j += 1
-                if j > 10_000_000:
-                    break
+        self.samples = sample_schedule(getattr(mod, "CONTROLLERS", ()), t0, t_end)
         self.n_events_fired = 0
         self.fired: list[FiredEvent] = []
 

@@ -360,3 +360,28 @@ def test_bad_targets_are_refused_before_a_run(tmp_path, capsys):
     assert rc == 1
     assert "Traceback" not in cap.out + cap.err and "error[BGC303]" in cap.err
     assert not (tmp_path / "x.h5").exists()
+
+
+def _scalar_schedule(controllers, t0, t_end):
+    """The schedule as the scalar formula gives it: round(t0 + offset + j·period, 12) up to t_end."""
+    samples: dict = {}
+    for k, (_, period, offset, _) in enumerate(controllers):
+        j = 0
+        while (ts := t0 + offset + j * period) <= t_end + 1e-12 * max(1.0, abs(t_end)):
+            samples.setdefault(round(ts, 12), []).append(k)
+            j += 1
+    return {key: tuple(ks) for key, ks in samples.items()}
+
+
+@pytest.mark.parametrize("controllers, t0, t_end", [
+    ([("a", 1e-3, 0.0, ())], 0.0, 10.4),
+    ([("a", 0.1 / 3, 0.0, ()), ("b", 1 / 7, 0.05, ()), ("c", 2e-3, 1e-3, ())], 1.5, 4.25),
+    ([("a", 1e-3, 0.0, ()), ("b", 2e-3, 0.0, ()), ("c", 5e-3, 1e-3, ())], 4600.0, 4602.0),  # t·1e12 > 2**52
+    ([("a", 0.25, 3.0, ())], 0.0, 2.0),   # first sample after the end: none
+])
+def test_sample_schedule_equals_the_scalar_formula(controllers, t0, t_end):
+    # the keys are what Hybrid.sample looks up (round(t, 12)): they must match bit for bit,
+    # and controllers due together keep their order (updates of one sample are applied in it)
+    got = bgc.simulate.sample_schedule(controllers, t0, t_end)
+    want = _scalar_schedule(controllers, t0, t_end)
+    assert list(got) == sorted(want) and got == want
