@@ -317,6 +317,33 @@ def _title(prov: dict) -> str:
     return "bgc results" + (": " + ", ".join(parts) if parts else "")
 
 
+# Dimension scales written as HDF5's H5DS API writes them (the netCDF-4 layout of a variable
+# along a dimension): each variable's DIMENSION_LIST holds a reference to the scale, and the
+# scale's REFERENCE_LIST names every attached variable. h5py's attach_scale rewrites the
+# whole REFERENCE_LIST at every call, which is quadratic in the number of signals (minutes
+# for 10^5 signals); written once here, the cost is linear.
+_DIMENSION_LIST_DTYPE = h5py.vlen_dtype(h5py.ref_dtype)
+_REFERENCE_LIST_DTYPE = np.dtype({"names": ["dataset", "dimension"], "formats": [h5py.ref_dtype, "<u4"],
+                                  "offsets": [0, 8], "itemsize": 16})   # H5DS's own (padded) struct
+
+
+def _dimension_list(scale: h5py.Dataset) -> np.ndarray:
+    """DIMENSION_LIST of a 1-D variable along `scale`: one variable-length list of references."""
+    out = np.empty(1, dtype=object)
+    out[0] = np.array([scale.ref], dtype=h5py.ref_dtype)
+    return out
+
+
+def _write_reference_list(scale: h5py.Dataset, refs: list) -> None:
+    """REFERENCE_LIST of `scale`: (variable, dimension 0) for every variable attached to it."""
+    if not refs:
+        return
+    table = np.empty(len(refs), dtype=_REFERENCE_LIST_DTYPE)
+    table["dataset"] = refs
+    table["dimension"] = 0
+    scale.attrs.create("REFERENCE_LIST", table)
+
+
 def _write(result: SimulationResult, f: h5py.File) -> None:
     from . import __version__
 
@@ -335,15 +362,20 @@ def _write(result: SimulationResult, f: h5py.File) -> None:
     _set_str(t.attrs, "long_name", coord)
     _set_str(t.attrs, "description", "simulation time" if coord == "time" else coord)
 
+    dimension_list = _dimension_list(t)
+    attached = []
     for s in result.signals:
         d = f.create_dataset(_encode_name(s.name), data=np.asarray(s.values, dtype=np.float64),
                              **_dataset_options(n))
-        d.dims[0].attach_scale(t)
+        d.attrs.create("DIMENSION_LIST", dimension_list, dtype=_DIMENSION_LIST_DTYPE)
+        attached.append(d.ref)
         _set_str(d.attrs, "units", s.unit or "")
         _set_str(d.attrs, "description", s.description or "")
         _set_str(d.attrs, "long_name", s.description or s.name)  # what plot labels show
         _set_str(d.attrs, "bgc_name", s.name)
         _set_str(d.attrs, "bgc_kind", s.kind or "")
+
+    _write_reference_list(t, attached)
 
     descriptions = result.descriptions or {}
     g = f.create_group("parameters", track_order=True)

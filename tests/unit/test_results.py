@@ -298,6 +298,30 @@ def test_hdf5_layout(tmp_path):
         assert f.attrs["bgc_format"] == "bgc-results"
 
 
+def test_dimension_scale_attributes_as_hdf5_writes_them(tmp_path):
+    # DIMENSION_LIST and REFERENCE_LIST are written directly (attach_scale per signal is
+    # quadratic): HDF5's own H5DS functions must see every signal attached to /time, and the
+    # scale's back-references must be the same (dataset, dimension) rows attach_scale writes
+    r = make_result()
+    path = write_results(r, tmp_path / "r.h5")
+    with h5py.File(path, "r") as f:
+        t = f["time"]
+        for s in r.signals:
+            d = f[s.name]
+            assert h5py.h5ds.is_attached(d.id, t.id, 0) and h5py.h5ds.get_num_scales(d.id, 0) == 1
+        table = t.attrs["REFERENCE_LIST"]
+        assert sorted(f[row["dataset"]].name for row in table) == sorted("/" + s.name for s in r.signals)
+        assert set(table["dimension"].tolist()) == {0}
+    with h5py.File(tmp_path / "by_h5py.h5", "w") as g:
+        ts = g.create_dataset("time", data=[0.0, 1.0])
+        ts.make_scale("time")
+        g.create_dataset("x", data=[0.0, 1.0]).dims[0].attach_scale(ts)
+        with h5py.File(path, "r") as f:
+            assert ts.attrs.get_id("REFERENCE_LIST").dtype == f["time"].attrs.get_id("REFERENCE_LIST").dtype
+            assert (g["x"].attrs.get_id("DIMENSION_LIST").dtype
+                    == f[r.signals[0].name].attrs.get_id("DIMENSION_LIST").dtype)
+
+
 def test_xarray_opens_with_time_coordinate(tmp_path):
     xr = pytest.importorskip("xarray")
     pytest.importorskip("h5netcdf")
