@@ -370,7 +370,7 @@ def _sparse_jacobian(name, const, entries, shape, se, states, inputs, params, un
 def generate_module(se: StateEquations, model_sha256: str = "", source_file: str = "") -> GeneratedModule:
     eqs = se.equations
     g = eqs.causal.graph
-    states = tuple(str(s) for s in eqs.states)
+    states = tuple(s.name for s in eqs.states)
     model_inputs = tuple(i.name for i in g.inputs)
     discrete = tuple(str(d) for d in eqs.discrete)
     inputs = model_inputs + discrete  # the u vector: exogenous inputs, then discrete variables
@@ -464,7 +464,7 @@ def generate_module(se: StateEquations, model_sha256: str = "", source_file: str
                             "∂(dx/dt)/∂x, derived symbolically" if se.has_jacobian else
                             "∂(dx/dt)/∂x (not available: implicit blocks; solvers estimate it)")
     # signals, vectorised
-    all_vars = [str(a.target) for a in eqs.assignments]
+    all_vars = [a.target.name for a in eqs.assignments]   # Symbols: .name is str() without the printer
     out.append(f"SIGNALS = {tuple(all_vars)!r}")
     out += ["", ""]
     out.append("def signals(t, _X, _U, p):")
@@ -481,7 +481,7 @@ def generate_module(se: StateEquations, model_sha256: str = "", source_file: str
     sig_lines = _lines(se.compact, vector_code, vector=True)
     out += sig_lines
     # one tuple in SIGNALS order rather than a statement per signal: a third of the text
-    values = [vector_code(se.outputs[a.target]) if a.target in se.outputs else py_name(str(a.target))
+    values = [vector_code(se.outputs[a.target]) if a.target in se.outputs else py_name(a.target.name)
               for a in eqs.assignments]
     out.append("    _values = (")
     for k in range(0, len(values), 8):

@@ -21,7 +21,9 @@ def _junction(common_is_effort: bool):
         for i, b in enumerate(bonds):
             if i != k:
                 ctx.assign(b[common], bonds[k][common])
-        total = sp.Add(*[b[2] * b[summed] for i, b in enumerate(bonds) if i != k])
+        # ±v by a sign test: int * Symbol goes through sympify and Mul's flattening (the same result, slower)
+        total = sp.Add(*[(b[summed] if b[2] == 1 else -b[summed] if b[2] == -1 else b[2] * b[summed])
+                         for i, b in enumerate(bonds) if i != k])
         ctx.assign(bonds[k][summed], -dk * total)
     return relations
 

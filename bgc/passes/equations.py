@@ -142,11 +142,12 @@ class _SignalContext:
                                 subject=self.b.name))
 
 
-def _deps(expr: sp.Expr, targets: dict, order: dict) -> list[sp.Symbol]:
+def _deps(expr: sp.Expr, targets: dict, order: dict, may_have_ddt: bool = True) -> list[sp.Symbol]:
     # A derivative-causality output d/dt(φ⁻¹(input)) is not an algebraic function of its
     # input: that edge is left out, so it closes no algebraic loop. Sorted by declaration
-    # so that the result never depends on set iteration order.
-    if expr.has(Ddt):
+    # so that the result never depends on set iteration order. Only a storage element in
+    # derivative causality writes Ddt (may_have_ddt): the search is skipped for the rest.
+    if may_have_ddt and expr.has(Ddt):
         expr = expr.xreplace({d: sp.Integer(0) for d in expr.atoms(Ddt)})
     return sorted((s for s in expr.free_symbols if s in targets), key=order.__getitem__)
 
@@ -390,7 +391,8 @@ def derive_equations(causal: CausalGraph, tidy: bool = True) -> tuple[EquationSe
     fed = _pseudo_fed_sources(supplied, targets, pseudo_vars)
     state_syms = {s for s, _, _ in states}
     position = {t: i for i, t in enumerate(targets)}
-    edges = {t: _deps(a.expr, targets, position) for t, a in targets.items()}
+    derivative = set(causal.derivative)
+    edges = {t: _deps(a.expr, targets, position, a.origin in derivative) for t, a in targets.items()}
     order: list[Assignment] = []
     loops: list[AlgebraicLoop] = []
     for comp in _components(list(targets), edges):

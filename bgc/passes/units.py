@@ -16,6 +16,7 @@ number takes whatever unit its sum needs (`max(v, 0.5)`).
 """
 from __future__ import annotations
 
+import weakref
 from collections import deque
 from dataclasses import dataclass, field
 from functools import lru_cache
@@ -284,7 +285,7 @@ def _equations(eqs) -> list[_Eq]:
     # unit, so an equation of such a block with a numeric factor is opaque: its units come from
     # where it is used. Numbers written inside expressions (m_c/4) are dimensionless.
     blocks = {b.name for b in eqs.causal.graph.signals if b.kind not in _EXPRESSION_BLOCKS}
-    out = [_Eq(str(a.target), a.expr, a.origin, "law") for a in eqs.assignments
+    out = [_Eq(a.target.name, a.expr, a.origin, "law") for a in eqs.assignments
            if not (a.origin in blocks and _numeric_factor(a.expr))]
     t = sp.Symbol("t")
     for i, (x, r) in enumerate(zip(eqs.states, eqs.rates)):
@@ -377,9 +378,23 @@ def _flags(equations, known, ev, put) -> bool:
     return done
 
 
-def infer_units(eqs, strict: bool = False) -> tuple[UnitTable, list[Diagnostic]]:
+# The table of the equation set last inferred: `bgc compile` checks a model (table and
+# diagnostics) and then generates its code (the table again) from the same EquationSet.
+_LAST_TABLE: list = []
+
+
+def _remember(eqs, table: UnitTable) -> UnitTable:
+    _LAST_TABLE[:] = [weakref.ref(eqs), table]
+    return table
+
+
+def _remembered(eqs) -> UnitTable | None:
+    return _LAST_TABLE[1] if _LAST_TABLE and _LAST_TABLE[0]() is eqs else None
+
+
+def infer_units(eqs, strict: bool = False, diagnose: bool = True) -> tuple[UnitTable, list[Diagnostic]]:
     """Propagate units through the equations; diagnostics for every inconsistency found
-    (warnings, errors when `strict`)."""
+    (warnings, errors when `strict`; none looked for without `diagnose`)."""
     graph = eqs.causal.graph
     declared = _declared(graph)
     declared_list = list(declared.values())
@@ -463,8 +478,9 @@ def infer_units(eqs, strict: bool = False) -> tuple[UnitTable, list[Diagnostic]]
     settle(False)
     active = [True] * len(equations)
     settle(True)
-    table = UnitTable({k: v for k, v in known.items() if k != "t" and not k.startswith("_")}, declared)
-    return table, _check(graph, equations, pairs, known, strict)
+    table = _remember(eqs, UnitTable({k: v for k, v in known.items() if k != "t" and not k.startswith("_")},
+                                     declared))
+    return table, (_check(graph, equations, pairs, known, strict) if diagnose else [])
 
 
 def _check(graph, equations, pairs, known, strict) -> list[Diagnostic]:
@@ -517,7 +533,7 @@ def _check(graph, equations, pairs, known, strict) -> list[Diagnostic]:
 
 def unit_table(eqs) -> UnitTable:
     """The unit table alone (code generation and results), without diagnostics."""
-    return infer_units(eqs)[0]
+    return _remembered(eqs) or infer_units(eqs, diagnose=False)[0]
 
 
 def response_unit(table: UnitTable, output: str, input: str, derivative: int = 0) -> str:

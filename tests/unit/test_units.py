@@ -346,3 +346,21 @@ def test_every_recorded_signal_of_the_generated_module_has_a_unit(path):
     assert len(c["DISCRETE_UNITS"]) == len(c["DISCRETE"]) and all(c["DISCRETE_UNITS"])
     texts = {*units.values(), *c["INPUT_UNITS"], *c["DISCRETE_UNITS"]}
     assert {t: udunits_problem(t) for t in texts if udunits_problem(t)} == {}
+
+
+def test_unit_table_without_diagnostics_and_reused_after_a_check(monkeypatch):
+    # code generation asks for the table of the equations `bgc compile` has just checked:
+    # it is the table the check inferred (not inferred again), and inferring it without
+    # diagnostics gives the same table
+    import bgc.passes.units as units_pass
+    eqs = check_model(ROOT / "models" / "quarter_car.yaml").equations
+    table, diags = infer_units(eqs)
+    assert units_pass.unit_table(eqs) is table
+    fresh, none = infer_units(eqs, diagnose=False)
+    assert none == [] and fresh.units == table.units and fresh.texts()["body.p"] == table.texts()["body.p"]
+    calls = []
+    monkeypatch.setattr(units_pass, "_check", lambda *a: calls.append(a) or [])
+    other = check_model(ROOT / "models" / "suspension" / "passive_quarter_car.yaml").equations
+    calls.clear()
+    units_pass.unit_table(other)
+    assert calls == []
