@@ -21,10 +21,14 @@ def _junction(common_is_effort: bool):
         for i, b in enumerate(bonds):
             if i != k:
                 ctx.assign(b[common], bonds[k][common])
-        # ±v by a sign test: int * Symbol goes through sympify and Mul's flattening (the same result, slower)
-        total = sp.Add(*[(b[summed] if b[2] == 1 else -b[summed] if b[2] == -1 else b[2] * b[summed])
-                         for i, b in enumerate(bonds) if i != k])
-        ctx.assign(bonds[k][summed], -dk * total)
+        others = [b for i, b in enumerate(bonds) if i != k]
+        if dk in (1, -1) and all(b[2] in (1, -1) for b in others):
+            # -dk·Σ d_i v_i built as one sum of ±v_i: the same expression as distributing -dk
+            # over the sum (what Mul does), without building the sum twice or going through
+            # sympify and Mul's flattening for each ±1 factor
+            ctx.assign(bonds[k][summed], sp.Add(*[b[summed] if -dk * b[2] == 1 else -b[summed] for b in others]))
+        else:
+            ctx.assign(bonds[k][summed], -dk * sp.Add(*[b[2] * b[summed] for b in others]))
     return relations
 
 

@@ -333,8 +333,15 @@ def _power_pairs(graph) -> list[tuple[str, str, str, bool]]:
 
 
 @lru_cache(maxsize=4096)
+@lru_cache(maxsize=4096)
 def _effort_of(power_flow):
     return U.without_angles(U.unit("watt") / power_flow)
+
+
+@lru_cache(maxsize=4096)
+def _flow_form(u):
+    """A flow's unit u as bgc writes it (through the effort it pairs with)."""
+    return _flow_of(U.unit("watt") / U.without_angles(u))
 
 
 @lru_cache(maxsize=4096)
@@ -427,14 +434,19 @@ def infer_units(eqs, strict: bool = False, diagnose: bool = True) -> tuple[UnitT
             queued.add(item)
             queue.append(item)
 
+    display: dict = {}   # unit -> the unit written for it (most variables share a few units)
+
     def put(name, u) -> bool:
         if name in known or u is None or u is ANY:
             return False
         if name in efforts:
             u = U.without_angles(u)
         elif name in flows:
-            u = _flow_of(U.unit("watt") / U.without_angles(u))
-        known[name] = U.display_unit(u, declared_list)
+            u = _flow_form(u)
+        shown = display.get(u)
+        if shown is None:
+            shown = display[u] = U.display_unit(u, declared_list)
+        known[name] = shown
         for item in uses.get(name, ()):
             push(item)
         return True
