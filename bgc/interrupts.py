@@ -51,6 +51,10 @@ def handled():
     finally:
         _state["installed"] -= 1
         signal.signal(signal.SIGINT, previous)
+        # the outermost block's Ctrl-C belonged to its run, which has been marked by now: a
+        # later run outside handled() in this process must not find the flag still set
+        if not _state["installed"]:
+            _state["requested"] = False
 
 
 @contextlib.contextmanager
