@@ -65,6 +65,32 @@ def driver_library(cc: str | None = None) -> tuple[Path, bool]:
 _found: dict = {}   # (compiler choice, $CC, $PATH, cache folder, libraries) -> driver_library()
 
 
+# where the compiler looks for SUNDIALS' and KLU's headers (besides $CPATH, $C_INCLUDE_PATH)
+INCLUDE_DIRS = ("/usr/include", "/usr/local/include", "/usr/include/suitesparse", "/usr/local/include/suitesparse")
+HEADERS = ("cvode/cvode.h", "sundials/sundials_config.h", "nvector/nvector_serial.h",
+           "sunlinsol/sunlinsol_klu.h", "klu.h")
+
+
+def header_presence() -> tuple:
+    """Which of the driver's headers are found where, with their modification times: part of
+    the key of a failed build, so that installing (or updating) the headers retries it."""
+    import os
+    dirs = [d for var in ("CPATH", "C_INCLUDE_PATH") for d in os.environ.get(var, "").split(os.pathsep) if d]
+    dirs += INCLUDE_DIRS
+    found = []
+    for name in HEADERS:
+        for d in dirs:
+            path = Path(d) / name
+            try:
+                found.append((name, str(path), path.stat().st_mtime_ns))
+                break
+            except OSError:
+                continue
+        else:
+            found.append((name, None, None))
+    return tuple(found)
+
+
 @lru_cache(maxsize=None)
 def _driver_library(cc: str, cache: str, libraries: tuple) -> tuple[Path, bool]:
     from .c_build import compile_shared, compiler_identity
@@ -79,6 +105,19 @@ def _driver_library(cc: str, cache: str, libraries: tuple) -> tuple[Path, bool]:
     for target, klu, _, _ in builds:   # a build from an earlier run (with KLU if there is one)
         if target.exists():
             return target, klu
+    # a build that failed in an earlier process, with the same compiler, sources, libraries
+    # and headers, fails again: its message is kept, so that each process does not pay for
+    # the failed compiler runs (about 0.2 s) before falling back
+    failed = Path(cache) / ("bgc_cvode_" + hashlib.sha256("\0".join(
+        [text, head, compiler_identity(cc), *SUNDIALS_INCLUDE, *libraries, *KLU_LIBS,
+         repr(header_presence())]).encode()).hexdigest()[:20] + ".failed")
+    try:
+        kept = failed.read_text(encoding="utf-8")
+    except OSError:
+        kept = None
+    if kept is not None:
+        raise NoSundials(kept + f"\n(remembered from an earlier build; it is tried again when the compiler or "
+                         f"these headers change, or after deleting {failed})")
     errors = []
     for target, klu, flags, libs in builds:   # KLU needs SuiteSparse's headers (libsuitesparse-dev)
         try:
@@ -86,8 +125,25 @@ def _driver_library(cc: str, cache: str, libraries: tuple) -> tuple[Path, bool]:
             return target, klu
         except RuntimeError as exc:
             errors.append(str(exc))
-    raise NoSundials("the native CVODE driver needs SUNDIALS' headers and libraries (Debian/Ubuntu: "
-                     "apt-get install libsundials-dev); building it failed:\n" + errors[-1][-1500:])
+    message = ("the native CVODE driver needs SUNDIALS' headers and libraries (Debian/Ubuntu: "
+               "apt-get install libsundials-dev); building it failed:\n" + errors[-1][-1500:])
+    _remember_failure(failed, message)
+    raise NoSundials(message)
+
+
+def _remember_failure(path: Path, message: str) -> None:
+    """Write the failed build's message atomically (a cache that cannot be written only costs
+    the next process the failed build again)."""
+    import os
+    import tempfile
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fd, part = tempfile.mkstemp(dir=path.parent, suffix=".part")
+        with os.fdopen(fd, "w", encoding="utf-8") as fh:
+            fh.write(message)
+        os.replace(part, path)
+    except OSError:
+        pass
 
 
 @lru_cache(maxsize=32)

@@ -417,3 +417,45 @@ def test_native_driver_compiles_warning_free_under_strict_flags(tmp_path):
             libs = native.LIBS + (native.KLU_LIBS if with_klu else ()) + ("-lm",)
             compile_shared(sources, tmp_path / f"driver_{cc}_{with_klu}.so", cc, flags, libs)
             assert (tmp_path / f"driver_{cc}_{with_klu}.so").stat().st_size > 0
+
+
+def test_a_failed_driver_build_is_remembered_across_processes(tmp_path, monkeypatch):
+    """SUNDIALS missing (here: a fake include path that holds no header, and a library no
+    system has): the first attempt runs the compiler twice (with KLU, then without) and fails;
+    a later process (here: the in-process caches cleared) reads the remembered failure without
+    running the compiler; once a header appears (header presence is part of the key) the
+    build is tried again."""
+    from bgc.backends import c_build, native
+    monkeypatch.setenv("BGC_CACHE_DIR", str(tmp_path / "cache"))
+    monkeypatch.delenv("CPATH", raising=False)
+    monkeypatch.delenv("C_INCLUDE_PATH", raising=False)
+    monkeypatch.setattr(native, "LIBS", ("-lbgc_no_such_sundials",))
+    include = tmp_path / "include"
+    monkeypatch.setattr(native, "INCLUDE_DIRS", (str(include),))
+    runs = []
+    real = c_build.compile_shared
+
+    def counting(sources, output, *args, **kwargs):
+        runs.append(output)
+        return real(sources, output, *args, **kwargs)
+    monkeypatch.setattr(c_build, "compile_shared", counting)
+
+    def new_process():
+        native._found.clear()
+        native._driver_library.cache_clear()
+
+    new_process()
+    with pytest.raises(native.NoSundials, match="libsundials-dev"):
+        native.driver_library()
+    assert len(runs) == 2
+    new_process()
+    with pytest.raises(native.NoSundials, match="libsundials-dev") as kept:
+        native.driver_library()
+    assert len(runs) == 2 and "remembered" in str(kept.value)
+    (include / "cvode").mkdir(parents=True)
+    (include / "cvode" / "cvode.h").write_text("/* installed */\n", encoding="utf-8")
+    new_process()
+    with pytest.raises(native.NoSundials):
+        native.driver_library()
+    assert len(runs) == 4
+    new_process()
