@@ -205,6 +205,33 @@ static void cv_error(int code, const char *module, const char *function, char *m
     if (code < 0) say(r, "%s: %s", function, msg);
 }
 
+#ifdef BGC_WITH_KLU
+/* KLU's symbolic analysis (ordering, block structure) depends only on the pattern, which is
+   fixed for a run. CVodeReInit makes CVODE initialise its linear solver again, and
+   SUNLinSolInitialize_KLU would then throw the analysis away and redo it (with a full
+   factorisation) at every restart: at input breakpoints, controller samples that change a
+   value and events. Once analysed, a restart keeps it: the next setup refactors numerically
+   with the pivot order kept, and SUNDIALS itself factors afresh when the condition estimate
+   after a refactorisation is poor. */
+static long long klu_analyses = 0;
+
+static int klu_initialize_once(SUNLinearSolver S)
+{
+    if (SUNLinSol_KLUGetSymbolic(S) != NULL && SUNLinSol_KLUGetNumeric(S) != NULL) return 0;
+    klu_analyses++;
+    return SUNLinSolInitialize_KLU(S);
+}
+#endif
+
+long long bgc_klu_analyses(void)
+{
+#ifdef BGC_WITH_KLU
+    return klu_analyses;
+#else
+    return 0;
+#endif
+}
+
 /* ---- set-up ---- */
 int bgc_start(bgc_run *r, double t0, const double *y0)
 {
@@ -237,6 +264,7 @@ int bgc_start(bgc_run *r, double t0, const double *y0)
     if (!bad && r->sparse) {
         r->A = SUNSparseMatrix(m, m, r->sp_nnz, CSC_MAT, ctx);
         r->LS = r->A ? SUNLinSol_KLU(r->yv, r->A, ctx) : NULL;
+        if (r->LS) ((SUNLinearSolver)r->LS)->ops->initialize = klu_initialize_once;
     } else
 #endif
     if (!bad) {
@@ -474,4 +502,19 @@ int bgc_advance(bgc_run *r)
             return BGC_TIMEOUT;
         }
     }
+}
+
+
+/* ---- recorded variables over the output grid (after the run) ---- */
+int bgc_eval_grid(bgc_fn f, int k, const double *t, const double *X, int nx, const double *U, int nu,
+                  const double *p, double *ws, const int *pick, int n_pick, double *x, double *u,
+                  double *row, double *out)
+{
+    for (int j = 0; j < k; ++j) {
+        for (int i = 0; i < nx; ++i) x[i] = X[(size_t)i * (size_t)k + (size_t)j];
+        for (int i = 0; i < nu; ++i) u[i] = U[(size_t)i * (size_t)k + (size_t)j];
+        if (f(t[j], x, u, p, ws, row)) return j + 1;
+        for (int s = 0; s < n_pick; ++s) out[(size_t)s * (size_t)k + (size_t)j] = row[pick[s]];
+    }
+    return 0;
 }

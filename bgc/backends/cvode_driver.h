@@ -82,3 +82,11 @@ void bgc_free(bgc_run *r);
 double bgc_input_value(bgc_run *r, int i, double t);
 void bgc_catch_sigint(int on);
 int bgc_sigint_seen(void);
+/* how many times KLU analysed a pattern in this process (once per run: restarts keep it) */
+long long bgc_klu_analyses(void);
+/* f (signals, energies or powers) at each of the k grid points, states X (nx rows of k) and
+   inputs U (nu rows of k): row s of out (k values) is output pick[s]; x, u, row: scratch of
+   nx, nu and f's output size. 0, or 1 + the first point where f failed. */
+int bgc_eval_grid(bgc_fn f, int k, const double *t, const double *X, int nx, const double *U, int nu,
+                  const double *p, double *ws, const int *pick, int n_pick, double *x, double *u,
+                  double *row, double *out);

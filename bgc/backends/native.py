@@ -34,6 +34,9 @@ SPARSE_FROM = 20
 # the last run's own figures, for benchmarks: CPU seconds inside the driver (bgc_advance),
 # steps, restarts
 LAST_RUN: dict = {}
+# signals, energies and powers over the output grid by the generated C (bgc.backends.native_grid);
+# False: by the Python module, as the default backend (benchmarks compare the two)
+GRID_IN_C = True
 LOG_ROWS = 4096                     # discrete changes held in C between two returns
 KINDS = {"constant": 0, "step": 1, "ramp": 2, "sine": 3, "pulse": 4, "table": 5, "callback": 6, "compiled": 7}
 END, ROOT, PAUSE, LOG_FULL = 0, 1, 2, 3
@@ -154,6 +157,15 @@ def _open(model_declarations: str, model_library: str, driver: str):
     ffi.cdef(_declarations())
     ffi.cdef(model_declarations)
     return ffi, ffi.dlopen(model_library), ffi.dlopen(driver)
+
+
+def grid_module(gc, library, prep):
+    """prep.module with its signals, energies and powers over a grid computed by the
+    generated C (bgc.backends.native_grid)."""
+    from .native_grid import GridModule
+    driver, _ = driver_library()
+    ffi, mlib, lib = _open(gc.declarations, str(library), str(driver))
+    return GridModule(prep.module, gc, library, ffi, mlib, lib, prep.record)
 
 
 def _csv_table(spec, base_dir: Path):

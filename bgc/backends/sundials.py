@@ -409,12 +409,15 @@ def run_prepared_c(prep, progress=None, timeout=None, integrator: str | None = N
     through scikit-sundae, calling the compiled functions from Python) or "auto" (native
     when it can be built)."""
     import sys
-    from .native import make_native_integrator
     gc, library = _compiled(prep)
     which, why = choose_integrator(integrator)
     if which == "native":
-        integrate = make_native_integrator(gc, library, prep)
-        result, outcome = run_prepared(prep, progress, timeout, integrator=integrate)
+        import dataclasses
+        from . import native
+        integrate = native.make_native_integrator(gc, library, prep)
+        # the recorded variables over the output grid are computed by the C as well
+        run = dataclasses.replace(prep, module=native.grid_module(gc, library, prep)) if native.GRID_IN_C else prep
+        result, outcome = run_prepared(run, progress, timeout, integrator=integrate)
         result.provenance["solver"] = getattr(integrate, "solver_name", "CVODE (BDF, SUNDIALS, native driver)")
     else:
         _require_sksundae()

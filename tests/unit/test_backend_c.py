@@ -459,3 +459,107 @@ def test_a_failed_driver_build_is_remembered_across_processes(tmp_path, monkeypa
         native.driver_library()
     assert len(runs) == 4
     new_process()
+
+
+def test_native_klu_keeps_its_analysis_across_restarts(tmp_path, cache, monkeypatch):
+    """A chain on KLU (SPARSE_FROM lowered) pushed by a force pulse train from 0.5 s: the run
+    restarts CVODE at each edge, yet KLU analyses the pattern once per run (before: once per
+    restart, as CVodeReInit made SUNDIALS re-initialise the solver)."""
+    if _native_available():
+        pytest.skip(_native_available())
+    import sys
+    sys.path.insert(0, str(ROOT / "bench"))
+    from compile_scaling import chain_model
+    from bgc.backends import native
+    from bgc.backends.sundials import run_prepared_c
+    if not native.driver_library()[1]:
+        pytest.skip("the driver was built without KLU (no SuiteSparse headers)")
+    monkeypatch.setattr(native, "SPARSE_FROM", 10)
+    (tmp_path / "chain.yaml").write_text(chain_model(10), encoding="utf-8")
+    sc = tmp_path / "s.yaml"
+    sc.write_text("bgc: 1\nscenario: chain\nmodel: chain.yaml\ninputs:\n  force: {type: pulse, "
+                  "start: 0.5, width: 0.25, period: 0.5, base: 0.0, amplitude: 1.0}\n"
+                  "time: {end: 2.0, dt: 0.01}\nsolver: {method: Radau, rtol: 1.0e-8, atol: 1.0e-10}\n"
+                  "record: [states]\n", encoding="utf-8")
+    run_prepared_c(prepare(sc), integrator="native")   # builds the model's library
+    import cffi
+    ffi = cffi.FFI()
+    ffi.cdef("long long bgc_klu_analyses(void);")
+    driver = ffi.dlopen(str(native.driver_library()[0]))   # the handle the runs use (same path)
+    before = driver.bgc_klu_analyses()
+    got, out = run_prepared_c(prepare(sc), integrator="native")
+    assert out.status == "success" and "KLU" in got.provenance["solver"]
+    assert out.solvers >= 4
+    assert driver.bgc_klu_analyses() - before == 1
+    # refactoring with the kept analysis changes nothing beyond the solver's own error: the
+    # states agree with the default backend (Radau and BDF at rtol 1e-8) to 1e-5 of amplitude
+    ref, _ = run_prepared(prepare(sc))
+    a, b = _signals(ref), _signals(got)
+    for name in a:
+        assert np.max(np.abs(b[name] - a[name])) <= 1e-5 * max(np.max(np.abs(a[name])), 1e-300), name
+
+
+def _captured_grid(monkeypatch):
+    """The GridModule of the next native runs (bgc.backends.native_grid), as a list."""
+    from bgc.backends import native
+    seen, real = [], native.grid_module
+
+    def capture(*args):
+        seen.append(real(*args))
+        return seen[-1]
+    monkeypatch.setattr(native, "grid_module", capture)
+    return seen
+
+
+def test_native_recorded_variables_over_the_grid_in_c_equal_the_python_module(tmp_path, cache, monkeypatch):
+    """Signals, energies and powers of a native run are evaluated by the generated C over the
+    output grid; recomputed by the Python module from the run's own states and inputs they agree
+    to 1e-12 of each signal's scale (the same expressions, rounded in another order)."""
+    if _native_available():
+        pytest.skip(_native_available())
+    from bgc.backends import native_grid
+    from bgc.backends.sundials import run_prepared_c
+    monkeypatch.setattr(native_grid, "_verdicts", {})
+    seen = _captured_grid(monkeypatch)
+    prep = prepare(MODELS / "quarter_car_bump.yaml", t_end=2.0)
+    got, out = run_prepared_c(prep, integrator="native")
+    assert out.status == "success"
+    assert seen and seen[0].used_c == {"signals": True, "energies": True, "powers": True}
+    mod, T = prep.module, got.time
+    sig = _signals(got)
+    X = np.array([sig[s] for s in mod.STATES])
+    U = np.array([s.value(T) for s in prep.inputs]).reshape(len(prep.inputs), len(T))
+    want = {**mod.signals(T, X, U, prep.params),
+            **{f"energy.{k}": v for k, v in mod.energies(T, X, U, prep.params).items()},
+            **{f"power.{k}": v for k, v in mod.powers(T, X, U, prep.params).items()}}
+    compared = 0
+    for name, values in sig.items():
+        if name in want and name not in mod.STATES:
+            w = np.broadcast_to(np.asarray(want[name], float), T.shape)
+            assert np.max(np.abs(values - w)) <= 1e-12 * max(np.max(np.abs(w)), 1e-300), name
+            compared += 1
+    assert compared >= 10
+
+
+def test_native_grid_falls_back_to_python_where_c_disagrees(tmp_path, cache, monkeypatch):
+    """Where C's values differ from Python's at the probe points (here: C's made 1 % off), the
+    Python module computes that function over the grid: the results are the default backend's
+    functions of the same states."""
+    if _native_available():
+        pytest.skip(_native_available())
+    from bgc.backends import native_grid
+    from bgc.backends.sundials import run_prepared_c
+    monkeypatch.setattr(native_grid, "_verdicts", {})
+    real = native_grid.GridModule._eval
+    monkeypatch.setattr(native_grid.GridModule, "_eval", lambda self, *a: None if (v := real(self, *a)) is None
+                        else v * 1.01)
+    seen = _captured_grid(monkeypatch)
+    sc = _spring_scenario(tmp_path, "1.0", end=1.0)
+    got, out = run_prepared_c(prepare(sc), integrator="native")
+    assert out.status == "success" and seen and seen[0].used_c == {}
+    prep = prepare(sc)
+    sig = _signals(got)
+    X = np.array([sig[s] for s in prep.module.STATES])
+    U = np.array([s.value(got.time) for s in prep.inputs]).reshape(len(prep.inputs), len(got.time))
+    for k, v in prep.module.energies(got.time, X, U, prep.params).items():
+        np.testing.assert_array_equal(sig[f"energy.{k}"], np.broadcast_to(v, got.time.shape))
