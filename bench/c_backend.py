@@ -5,14 +5,19 @@ Both C integrators are timed: the native driver (bgc/backends/cvode_driver.c: th
 in C) and scikit-sundae (CVODE calling the compiled functions through Python). Cases: the
 quarter car of models/quarter_car_bump.yaml over 10 s, a chain of 100 mass-spring-damper
 cells (bench/compile_scaling.py's chain, 200 states) pushed by a force step over 10 s, the
-four-wheel ABS stop with its 1 ms controllers, and with --v8 the V8 start-up
+four-wheel ABS stop with its 1 ms controllers, the full four-wheel vehicle's scenario A
+(models/vehicle/four_wheel_vehicle_steer.yaml, 30 s, 55 states, KLU), and with --v8 the V8 start-up
 (models/engine/v8_start.yaml, 2 s; the default backend is not run for it: a minute).
 Every backend runs the same prepared scenario through bgc.simulate.run_prepared (inputs,
 recording, energy audit as the scenario asks); the first run of each C path builds and
 caches its libraries and is not timed. CPU time (time.process_time, the machine is shared),
 median of --repeat runs, interleaved. "driver" is the CPU time inside the native driver
-alone (bgc_advance: integration, output grid, controllers), the rest of a native run is
-preparing the scenario, scheduling the samples and building the recorded signals in Python.
+alone (bgc_advance: integration, output grid, controllers), "prepare" the CPU time of
+bgc.simulate.prepare in the native runs (reading the scenario, loading the cached generated
+module: with PYTHONDONTWRITEBYTECODE set that recompiles it every time), the rest of a native
+run is scheduling the samples, firing events and building the recorded signals. "grid py" is
+the native run with the recorded variables computed by the Python module over the grid
+(native.GRID_IN_C off) instead of by the C, interleaved with the others.
 
 The hand-written baselines (bench/handwritten_cvode.c: the quarter car, dense LU;
 bench/handwritten_chain_cvode.c: the chain, KLU; both with analytic Jacobians and every
@@ -119,12 +124,14 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as d:
         cases = [("quarter car, 10 s bump", ROOT / "models" / "quarter_car_bump.yaml", 10.0, True),
                  ("100-cell chain, 10 s step", chain_scenario(Path(d)), None, True),
-                 ("four-wheel ABS stop, 1 ms", ROOT / "models" / "braking" / "abs_four_wheel_stop.yaml", None, True)]
+                 ("four-wheel ABS stop, 1 ms", ROOT / "models" / "braking" / "abs_four_wheel_stop.yaml", None, True),
+                 ("four-wheel vehicle A, 30 s", ROOT / "models" / "vehicle" / "four_wheel_vehicle_steer.yaml", None,
+                  True)]
         if args.v8:
             cases.append(("V8 start-up, 2 s", ROOT / "models" / "engine" / "v8_start.yaml", None, False))
         baselines = {"quarter car": build_handwritten("quarter car", Path(d)),
                      "chain": build_handwritten("chain", Path(d))}
-        keys = ["quarter car", "chain", None, None]
+        keys = ["quarter car", "chain", None, None, None]
         rows, hw = [], {}
         for (label, sc, t_end, with_python), key in zip(cases, keys):
             exe = baselines.get(key) if key else None
@@ -133,26 +140,37 @@ def main() -> None:
             for which in ("native", "scikit-sundae"):     # builds and caches the libraries
                 _, out = run_prepared_c(prepare(sc, t_end=t_end), integrator=which)
                 assert out.status == "success", out.message
-            py, cn, cs, drv, base = [], [], [], [], []
+            py, cn, cs, drv, base, prep_cpu, gpy = [], [], [], [], [], [], []
             for _ in range(args.repeat):      # interleaved, so that a change of load hits every column
                 if exe is not None:
                     base.append(run_handwritten(key, exe))
                 if with_python:
                     py.append(cpu(lambda: run_prepared(prepare(sc, t_end=t_end))))
                 cs.append(cpu(lambda: run_prepared_c(prepare(sc, t_end=t_end), integrator="scikit-sundae")))
-                cn.append(cpu(lambda: run_prepared_c(prepare(sc, t_end=t_end), integrator="native")))
+                c0 = time.process_time()
+                prepared = prepare(sc, t_end=t_end)
+                prep_cpu.append(time.process_time() - c0)
+                run_prepared_c(prepared, integrator="native")
+                cn.append(time.process_time() - c0)
                 drv.append(native.LAST_RUN["driver_cpu"])
+                native.GRID_IN_C = False
+                gpy.append(cpu(lambda: run_prepared_c(prepare(sc, t_end=t_end), integrator="native")))
+                native.GRID_IN_C = True
             span = float(prep.t_eval[-1] - prep.t_eval[0])
             med = statistics.median
-            rows.append((label, n, med(py) if py else None, med(cs), med(cn), med(drv), span))
+            rows.append((label, n, med(py) if py else None, med(cs), med(cn), med(drv), span, med(prep_cpu), med(gpy)))
             if key:
                 hw[key] = med(base) if base else None
-    print(f"{'case':<27} {'states':>6} {'python+Radau':>12} {'sksundae':>9} {'native':>8} {'driver':>8} "
-          f"{'speed-up':>8} {'real time':>9} {'driver rt':>9}   (CPU s, median of {args.repeat})")
-    for label, n, py, cs, cn, drv, span in rows:
+    print(f"{'case':<27} {'states':>6} {'python+Radau':>12} {'sksundae':>9} {'native':>8} {'prepare':>8} "
+          f"{'driver':>8} {'grid py':>8} {'speed-up':>8} {'real time':>9} {'run rt':>9} {'driver rt':>9}   "
+          f"(CPU s, median of {args.repeat})")
+    for label, n, py, cs, cn, drv, span, pc, gp in rows:
         pys = f"{py:>12.4f}" if py is not None else f"{'-':>12}"
         up = f"{py / cn:>7.1f}x" if py is not None else f"{'-':>8}"
-        print(f"{label:<27} {n:>6} {pys} {cs:>9.4f} {cn:>8.4f} {drv:>8.4f} {up} {times(span / cn)} {times(span / drv)}")
+        print(f"{label:<27} {n:>6} {pys} {cs:>9.4f} {cn:>8.4f} {pc:>8.4f} {drv:>8.4f} {gp:>8.4f} {up} "
+              f"{times(span / cn)} {times(span / (cn - pc))} {times(span / drv)}")
+    print("real time: simulated span / CPU of the whole native run (prepare + run); run rt: without "
+          "prepare; driver rt: the driver alone")
     for key, row in (("quarter car", rows[0]), ("chain", rows[1])):
         if hw.get(key) is not None:
             print(f"hand-written {key} + CVODE: {hw[key]:.4f} s; native / hand-written = {row[4] / hw[key]:.2f}x "

@@ -21,6 +21,7 @@
 #include <string.h>
 #include <time.h>
 
+#include <sundials/sundials_config.h>
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sunlinsol/sunlinsol_dense.h>
@@ -198,12 +199,27 @@ static int cv_roots(sunrealtype t, N_Vector Y, sunrealtype *g, void *data)
     return 0;
 }
 
+/* SUNDIALS 6 (Debian's, tested) and 7 (written from its documentation, not built here): the
+   context takes a communicator in 7, and errors go to handlers on the context instead of
+   CVodeSetErrHandlerFn */
+#if SUNDIALS_VERSION_MAJOR >= 7
+#define BGC_COMM_NULL SUN_COMM_NULL
+static void cv_error(int line, const char *function, const char *file, const char *msg, SUNErrCode code,
+                     void *data, SUNContext ctx)
+{
+    bgc_run *r = data;
+    (void)line; (void)file; (void)ctx;
+    if (code < 0) say(r, "%s: %s", function, msg);
+}
+#else
+#define BGC_COMM_NULL NULL
 static void cv_error(int code, const char *module, const char *function, char *msg, void *data)
 {
     bgc_run *r = data;
     (void)module;
     if (code < 0) say(r, "%s: %s", function, msg);
 }
+#endif
 
 #ifdef BGC_WITH_KLU
 /* KLU's symbolic analysis (ordering, block structure) depends only on the pattern, which is
@@ -240,8 +256,15 @@ int bgc_start(bgc_run *r, double t0, const double *y0)
     r->message[0] = '\0';
     r->model_failed = 0;
     r->solver_ready = 0;
-    if (SUNContext_Create(NULL, &ctx)) { say(r, "SUNContext_Create failed"); return BGC_SETUP_FAIL; }
+    if (SUNContext_Create(BGC_COMM_NULL, &ctx)) { say(r, "SUNContext_Create failed"); return BGC_SETUP_FAIL; }
     r->ctx = ctx;
+#if SUNDIALS_VERSION_MAJOR >= 7
+    /* ours only: the default handler would print CVODE's messages on stderr */
+    if (SUNContext_ClearErrHandlers(ctx) || SUNContext_PushErrHandler(ctx, cv_error, r)) {
+        say(r, "SUNContext_PushErrHandler failed");
+        return BGC_SETUP_FAIL;
+    }
+#endif
     r->yv = N_VNew_Serial(m, ctx);
     r->ov = N_VMake_Serial(m, r->y, ctx);   /* a view: fill_outputs points it at Y's columns */
     r->ys = malloc(sizeof(double) * (size_t)m);
@@ -255,7 +278,9 @@ int bgc_start(bgc_run *r, double t0, const double *y0)
     memcpy(N_VGetArrayPointer(atol), r->atol, sizeof(double) * (size_t)m);
     int bad = CVodeInit(r->mem, cv_rhs, t0, r->yv)
         || CVodeSetUserData(r->mem, r)
+#if SUNDIALS_VERSION_MAJOR < 7
         || CVodeSetErrHandlerFn(r->mem, cv_error, r)
+#endif
         || CVodeSVtolerances(r->mem, r->rtol, atol)
         || CVodeSetMaxNumSteps(r->mem, -1);              /* one-step mode: the caller bounds the run */
     N_VDestroy(atol);

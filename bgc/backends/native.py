@@ -5,7 +5,7 @@ root, a failure, a timeout, Ctrl-C, a full log of discrete changes, or a progres
 Controllers run in C at their samples (NAME_update); events are fired here by bgc's
 Hybrid (so their history is recorded as by the default backend). The driver is compiled
 once per content hash against Debian's SUNDIALS (libsundials-dev: CVODE 6, KLU when
-present) and loaded with cffi next to the model's library; its functions reach the model
+present; the source also follows SUNDIALS 7's interface, untested here) and loaded with cffi next to the model's library; its functions reach the model
 through function pointers, so one driver serves every model.
 """
 from __future__ import annotations
@@ -94,9 +94,24 @@ def header_presence() -> tuple:
     return tuple(found)
 
 
+def sundials_major() -> int | None:
+    """SUNDIALS' major version from the sundials_config.h the compiler would find, or None."""
+    import re
+    for name, path, _ in header_presence():
+        if name == "sundials/sundials_config.h" and path:
+            try:
+                m = re.search(r"#define\s+SUNDIALS_VERSION_MAJOR\s+(\d+)", Path(path).read_text(encoding="utf-8"))
+            except OSError:
+                return None
+            return int(m.group(1)) if m else None
+    return None
+
+
 @lru_cache(maxsize=None)
 def _driver_library(cc: str, cache: str, libraries: tuple) -> tuple[Path, bool]:
     from .c_build import compile_shared, compiler_identity
+    if (sundials_major() or 0) >= 7:   # SUNDIALS 7 moved the context and its error handling there
+        libraries = libraries + ("-lsundials_core",)
     text = SOURCE.read_text(encoding="utf-8")
     head = HEADER.read_text(encoding="utf-8")
     builds = []
