@@ -28,6 +28,10 @@ class GridModule:
     """prep.module with signals, energies and powers over a grid computed in C."""
 
     def __init__(self, module, gc, library, ffi, mlib, lib, record):
+        # the module's names as plain attributes (every lookup of the run's hot Python paths
+        # is then a dict hit, not a __getattr__ call), except the three computed here
+        self.__dict__.update({k: v for k, v in vars(module).items()
+                              if k not in ("signals", "energies", "powers") and not k.startswith("__")})
         self._module, self._gc, self._ffi, self._mlib, self._lib = module, gc, ffi, mlib, lib
         self._library = str(library)
         counts = dict(gc.counts)
