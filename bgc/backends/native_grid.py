@@ -36,7 +36,7 @@ class GridModule:
         self._library = str(library)
         counts = dict(gc.counts)
         self._counts = counts
-        self._blocks = counts.get("N_WORK", 1) > 1
+        self._blocks = "bgc_newton(" in gc.source   # implicit blocks: Newton's rounding, not the formula's
         wanted = set(record)
         self._signal_names = [s for s in module.SIGNALS if s in wanted]
         self.used_c: dict = {}     # function name -> True where C computed it (for tests)
