@@ -5,7 +5,7 @@ root, a failure, a timeout, Ctrl-C, a full log of discrete changes, or a progres
 Controllers run in C at their samples (NAME_update); events are fired here by bgc's
 Hybrid (so their history is recorded as by the default backend). The driver is compiled
 once per content hash against Debian's SUNDIALS (libsundials-dev: CVODE 6, KLU when
-present) and loaded with cffi next to the model's library; its functions reach the model
+present; the source also follows SUNDIALS 7's interface, untested here) and loaded with cffi next to the model's library; its functions reach the model
 through function pointers, so one driver serves every model.
 """
 from __future__ import annotations
@@ -34,6 +34,9 @@ SPARSE_FROM = 20
 # the last run's own figures, for benchmarks: CPU seconds inside the driver (bgc_advance),
 # steps, restarts
 LAST_RUN: dict = {}
+# signals, energies and powers over the output grid by the generated C (bgc.backends.native_grid);
+# False: by the Python module, as the default backend (benchmarks compare the two)
+GRID_IN_C = True
 LOG_ROWS = 4096                     # discrete changes held in C between two returns
 KINDS = {"constant": 0, "step": 1, "ramp": 2, "sine": 3, "pulse": 4, "table": 5, "callback": 6, "compiled": 7}
 END, ROOT, PAUSE, LOG_FULL = 0, 1, 2, 3
@@ -65,9 +68,50 @@ def driver_library(cc: str | None = None) -> tuple[Path, bool]:
 _found: dict = {}   # (compiler choice, $CC, $PATH, cache folder, libraries) -> driver_library()
 
 
+# where the compiler looks for SUNDIALS' and KLU's headers (besides $CPATH, $C_INCLUDE_PATH)
+INCLUDE_DIRS = ("/usr/include", "/usr/local/include", "/usr/include/suitesparse", "/usr/local/include/suitesparse")
+HEADERS = ("cvode/cvode.h", "sundials/sundials_config.h", "nvector/nvector_serial.h",
+           "sunlinsol/sunlinsol_klu.h", "klu.h")
+
+
+def header_presence() -> tuple:
+    """Which of the driver's headers are found where, with their modification times: part of
+    the key of a failed build, so that installing (or updating) the headers retries it."""
+    import os
+    dirs = [d for var in ("CPATH", "C_INCLUDE_PATH") for d in os.environ.get(var, "").split(os.pathsep) if d]
+    dirs += INCLUDE_DIRS
+    found = []
+    for name in HEADERS:
+        for d in dirs:
+            path = Path(d) / name
+            try:
+                found.append((name, str(path), path.stat().st_mtime_ns))
+                break
+            except OSError:
+                continue
+        else:
+            found.append((name, None, None))
+    return tuple(found)
+
+
+def sundials_major() -> int | None:
+    """SUNDIALS' major version from the sundials_config.h the compiler would find, or None."""
+    import re
+    for name, path, _ in header_presence():
+        if name == "sundials/sundials_config.h" and path:
+            try:
+                m = re.search(r"#define\s+SUNDIALS_VERSION_MAJOR\s+(\d+)", Path(path).read_text(encoding="utf-8"))
+            except OSError:
+                return None
+            return int(m.group(1)) if m else None
+    return None
+
+
 @lru_cache(maxsize=None)
 def _driver_library(cc: str, cache: str, libraries: tuple) -> tuple[Path, bool]:
     from .c_build import compile_shared, compiler_identity
+    if (sundials_major() or 0) >= 7:   # SUNDIALS 7 moved the context and its error handling there
+        libraries = libraries + ("-lsundials_core",)
     text = SOURCE.read_text(encoding="utf-8")
     head = HEADER.read_text(encoding="utf-8")
     builds = []
@@ -79,6 +123,19 @@ def _driver_library(cc: str, cache: str, libraries: tuple) -> tuple[Path, bool]:
     for target, klu, _, _ in builds:   # a build from an earlier run (with KLU if there is one)
         if target.exists():
             return target, klu
+    # a build that failed in an earlier process, with the same compiler, sources, libraries
+    # and headers, fails again: its message is kept, so that each process does not pay for
+    # the failed compiler runs (about 0.2 s) before falling back
+    failed = Path(cache) / ("bgc_cvode_" + hashlib.sha256("\0".join(
+        [text, head, compiler_identity(cc), *SUNDIALS_INCLUDE, *libraries, *KLU_LIBS,
+         repr(header_presence())]).encode()).hexdigest()[:20] + ".failed")
+    try:
+        kept = failed.read_text(encoding="utf-8")
+    except OSError:
+        kept = None
+    if kept is not None:
+        raise NoSundials(kept + f"\n(remembered from an earlier build; it is tried again when the compiler or "
+                         f"these headers change, or after deleting {failed})")
     errors = []
     for target, klu, flags, libs in builds:   # KLU needs SuiteSparse's headers (libsuitesparse-dev)
         try:
@@ -86,8 +143,25 @@ def _driver_library(cc: str, cache: str, libraries: tuple) -> tuple[Path, bool]:
             return target, klu
         except RuntimeError as exc:
             errors.append(str(exc))
-    raise NoSundials("the native CVODE driver needs SUNDIALS' headers and libraries (Debian/Ubuntu: "
-                     "apt-get install libsundials-dev); building it failed:\n" + errors[-1][-1500:])
+    message = ("the native CVODE driver needs SUNDIALS' headers and libraries (Debian/Ubuntu: "
+               "apt-get install libsundials-dev); building it failed:\n" + errors[-1][-1500:])
+    _remember_failure(failed, message)
+    raise NoSundials(message)
+
+
+def _remember_failure(path: Path, message: str) -> None:
+    """Write the failed build's message atomically (a cache that cannot be written only costs
+    the next process the failed build again)."""
+    import os
+    import tempfile
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fd, part = tempfile.mkstemp(dir=path.parent, suffix=".part")
+        with os.fdopen(fd, "w", encoding="utf-8") as fh:
+            fh.write(message)
+        os.replace(part, path)
+    except OSError:
+        pass
 
 
 @lru_cache(maxsize=32)
@@ -98,6 +172,15 @@ def _open(model_declarations: str, model_library: str, driver: str):
     ffi.cdef(_declarations())
     ffi.cdef(model_declarations)
     return ffi, ffi.dlopen(model_library), ffi.dlopen(driver)
+
+
+def grid_module(gc, library, prep):
+    """prep.module with its signals, energies and powers over a grid computed by the
+    generated C (bgc.backends.native_grid)."""
+    from .native_grid import GridModule
+    driver, _ = driver_library()
+    ffi, mlib, lib = _open(gc.declarations, str(library), str(driver))
+    return GridModule(prep.module, gc, library, ffi, mlib, lib, prep.record)
 
 
 def _csv_table(spec, base_dir: Path):
