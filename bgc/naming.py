@@ -59,18 +59,29 @@ def _latex_word(w: str) -> str:
     return r"\mathrm{" + w.replace("_", r"\_") + "}"
 
 
+# a subscript that reads as one symbol (a letter, digits, a letter with digits) stays
+# italic; a word (tyre, sky, front_left) is a label and is set upright
+_SYMBOL_SUBSCRIPT = re.compile(r"^[A-Za-z]?[0-9]*$")
+
+
+def _latex_label(p: str) -> str:
+    if p in GREEK:
+        return "\\" + p
+    return p if _SYMBOL_SUBSCRIPT.match(p) else r"\mathrm{" + p.replace("_", r"\_") + "}"
+
+
 def _latex_tail(t: str) -> str:
-    return ",".join(("\\" + p if p in GREEK else (p if len(p) <= 3 else r"\mathrm{" + p + "}"))
-                    for p in t.split("_"))
+    return ",".join(_latex_label(p) for p in t.split("_"))
 
 
 def latex_name(name: str) -> str:
-    """body.p -> p_{body}; gear.in.f -> f_{gear,in}; ms -> m_{s}; alpha_sky -> \\alpha_{sky}."""
+    """body.p -> p_{\\mathrm{body}}; gear.in.f -> f_{\\mathrm{gear},\\mathrm{in}}; b2.e -> e_{b2};
+    ms -> m_{s}; alpha_sky -> \\alpha_{\\mathrm{sky}}."""
     parts = name.split(".")
     if len(parts) == 1:
         return _latex_base(name)
     var, owner = parts[-1], parts[:-1]
-    owner_tex = ",".join(o.replace("_", r"\_") for o in owner)
+    owner_tex = ",".join(_latex_label(o) for o in owner)
     if len(var) > 1:  # a parameter, signal or input of an instance: front.J_w -> J_{w}^{(front)}
         return instance_latex(_latex_base(var), ".".join(owner))
     return f"{var}_{{{owner_tex}}}"

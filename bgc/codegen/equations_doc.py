@@ -6,10 +6,14 @@ reduced state equations ẋ = f(x, u, p, t).
 """
 from __future__ import annotations
 
+import re
+
 import sympy as sp
 
 from ..elements import REGISTRY
-from ..ir import StateEquations
+from ..elements.storage import Ddt
+from ..ir import ImplicitBlock, StateEquations
+from .latex_layout import TEXT_WIDTH_PT, Layout, align_rows, group_end, width_pt
 from ..naming import instance_latex, latex_name, sym
 
 _TEX_ESCAPE = {"\\": r"\textbackslash{}", "&": r"\&", "%": r"\%", "$": r"\$", "#": r"\#", "_": r"\_",
@@ -67,7 +71,19 @@ class _Tex:
         return sp.latex(expr, symbol_names=self.names, mul_symbol="dot")
 
     def dot(self, s) -> str:
-        return r"\dot{" + self.names.get(s, latex_name(s.name)) + "}"
+        return dotted(self.names.get(s, latex_name(s.name)))
+
+
+_BASE_AND_SUBSCRIPT = re.compile(r"^(\\[A-Za-z]+|[A-Za-z])_(\{.*\})$")
+
+
+def dotted(tex: str) -> str:
+    """The time derivative of a symbol: the dot on its letter, not over its subscript
+    (`\\dot{q}_{\\mathrm{tyre}}`)."""
+    m = _BASE_AND_SUBSCRIPT.match(tex)
+    if m and group_end(tex, m.start(2)) == len(tex):      # the subscript is one group
+        return r"\dot{" + m.group(1) + "}_" + m.group(2)
+    return r"\dot{" + tex + "}"
 
 
 def _laws(se: StateEquations):
@@ -108,9 +124,12 @@ def _hybrid_rows(se: StateEquations):
     return out
 
 
-def render_equations(se: StateEquations, fmt: str = "latex", fragment: bool = False) -> str:
+def render_equations(se: StateEquations, fmt: str = "latex", fragment: bool = False,
+                     hide_identities: bool = False) -> str:
+    """The equations of se as a LaTeX document (or its body, `fragment`), Markdown or text.
+    `hide_identities` (LaTeX): junction and port equalities substituted, not listed."""
     if fmt == "latex":
-        return _latex(se, fragment)
+        return _latex(se, fragment, hide_identities)
     if fmt == "markdown":
         return _markdown(se)
     if fmt == "text":
@@ -125,60 +144,136 @@ def _state_rows(se):
         yield i, s, state_description(eqs, i).replace(" (∫ flow)", "").replace(" (∫ effort)", "")
 
 
-def _latex(se: StateEquations, fragment: bool) -> str:
+# Units in the tables: siunitx where the host has it (version 3 defines \\unit), otherwise
+# the same input upright in math
+_UNIT_PREAMBLE = [r"\IfFileExists{siunitx.sty}{\usepackage{siunitx}}{}",
+                  r"\providecommand\unit[1]{\ensuremath{\mathrm{#1}}}"]
+_UNIT_TEXT = re.compile(r"^[A-Za-z0-9*/^.() +\-]*$")
+
+
+def tex_unit(unit: str | None) -> str:
+    """A unit for a table cell: `\\unit{kg.m/s^{2}}` (siunitx's literal form) from `kg*m/s**2`."""
+    if not unit:
+        return ""
+    if not _UNIT_TEXT.match(unit) or unit.count("(") != unit.count(")"):
+        return tex_text(unit)
+    u = unit.replace("**", "^").replace("*", ".").replace(" ", "")
+    u = re.sub(r"\^\(?(-?[0-9.]+)\)?", r"^{\1}", u)
+    return r"\unit{" + u + "}"
+
+
+# the widest note (an element's kind and name) kept beside its equation; a wider one is
+# set on its own line by amsmath, so the right-hand side need not leave room for it
+_NOTE_ROOM_PT = 150.0
+# the gap between the columns of align* and the relation sign
+_ALIGN_GAP_PT = 30.0
+# a state equation is printed substituted down to states, inputs and parameters when it
+# fits on this many rows; otherwise in terms of the sorted causal equations' variables
+_SUBSTITUTED_ROWS = 2
+
+
+def _is_identity(a) -> bool:
+    """A junction or port equality: the right-hand side is one variable."""
+    return isinstance(a.expr, sp.Symbol)
+
+
+def _align(lay: Layout, rows) -> list[str]:
+    """align* of (lhs, relation, expr, note) rows, each right-hand side laid out to fit,
+    the intermediates it needs listed before it."""
+    out = []
+    # every row's left side is set as wide as the widest one (one column of align*)
+    lhs_pt = max((width_pt(lhs) for lhs, *_ in rows), default=0.0)
+    lay.width = TEXT_WIDTH_PT - lhs_pt - _ALIGN_GAP_PT      # for the intermediates listed here
+    for lhs, rel, expr, note in rows:
+        tag = r"\text{" + note + "}" if note else None
+        room = TEXT_WIDTH_PT - lhs_pt - _ALIGN_GAP_PT - (min(width_pt(tag), _NOTE_ROOM_PT) if tag else 0)
+        body = lay.rows(expr, room) if isinstance(expr, sp.Basic) else [expr]
+        for name, def_rows in lay.take():
+            out.append(align_rows(name, ":=", def_rows))
+        out.append(align_rows(lhs, rel, body, tag))
+    return [r"\begin{align*}", " \\\\\n".join(out), r"\end{align*}"] if out else []
+
+
+def _table(head: str, cols: str, rows: list[str]) -> list[str]:
+    """A longtable (it breaks across pages) with a ruled head."""
+    return [r"\begin{longtable}{" + cols + "}", head + r"\\ \hline\endhead"] + rows + [r"\end{longtable}"]
+
+
+def _latex(se: StateEquations, fragment: bool, hide_identities: bool = False) -> str:
     eqs = se.equations
     g = eqs.causal.graph
     tx = _Tex(se)
+    lay = Layout(tx, tx.names)
     L = []
     if not fragment:
         L += [r"\documentclass[10pt]{article}", r"\usepackage[margin=2cm]{geometry}", r"\usepackage{amsmath}",
-              r"\allowdisplaybreaks", r"\begin{document}",
+              r"\usepackage{longtable}", *_UNIT_PREAMBLE, r"\allowdisplaybreaks", r"\begin{document}",
               r"\section*{Model \texttt{" + tex_text(g.name) + "}}"]
     if g.description:
         L.append(tex_text(g.description.strip()) + "\n")
     if g.parameters:
-        L += [r"\subsection*{Parameters}", r"\begin{tabular}{llll}", r"symbol & value & unit & description\\ \hline"]
-        for p in g.parameters:
-            L.append(f"${tx.names.get(sym(p.name)) or latex_name(p.name)}$ & {p.value:g} & {tex_text(p.unit or '')} & {tex_text(p.description or '')}\\\\")
-        L.append(r"\end{tabular}")
+        L.append(r"\subsection*{Parameters}")
+        L += _table("symbol & value & unit & description", r"lllp{0.5\linewidth}",
+                    [f"${tx.names.get(sym(p.name)) or latex_name(p.name)}$ & {p.value:g} & {tex_unit(p.unit)} & "
+                     f"{tex_text(p.description or '')}\\\\" for p in g.parameters])
     if g.inputs:
-        L += [r"\subsection*{Inputs}", r"\begin{tabular}{lll}", r"symbol & unit & description\\ \hline"]
-        for i in g.inputs:
-            L.append(f"${latex_name(i.name)}$ & {tex_text(i.unit or '')} & {tex_text(i.description or '')}\\\\")
-        L.append(r"\end{tabular}")
+        L.append(r"\subsection*{Inputs}")
+        L += _table("symbol & unit & description", r"llp{0.6\linewidth}",
+                    [f"${latex_name(i.name)}$ & {tex_unit(i.unit)} & {tex_text(i.description or '')}\\\\"
+                     for i in g.inputs])
     L.append(r"\subsection*{States}")
     if eqs.states:
-        L.append(r"\begin{align*}")
-        rows = [f"x_{{{i + 1}}} &= {tx.names[s]} && \\text{{{tex_text(desc)}}}" for i, s, desc in _state_rows(se)]
-        L.append(" \\\\\n".join(rows))
-        L.append(r"\end{align*}")
+        L += _table("state & symbol & description", r"llp{0.6\linewidth}",
+                    [f"$x_{{{i + 1}}}$ & ${tx.names[s]}$ & {tex_text(desc)}\\\\" for i, s, desc in _state_rows(se)])
     else:
         L.append("The model has no states.")
+    alias = {k: v for k, v in se.outputs.items()} if hide_identities else {}
     L.append(r"\subsection*{Constitutive laws (in the assigned causality)}")
     rows = []
     for el, kind, assigns in _laws(se):
         for a in assigns:
-            rows.append(f"{tx.names[a.target]} &= {tx(a.expr)} && \\text{{{tex_text(kind.name)} {tex_text(el.name)}}}")
-    if rows:
-        L += [r"\begin{align*}", " \\\\\n".join(rows), r"\end{align*}"]
+            if hide_identities and (a.target in alias or _is_identity(a)):
+                continue
+            rows.append((tx.names[a.target], "=", a.expr.xreplace(alias) if alias else a.expr,
+                         f"{tex_text(kind.name)} {tex_text(el.name)}"))
+    L += _align(lay, rows)
     L.append(r"\subsection*{Sorted causal equations}")
-    L.append(f"Evaluated top to bottom; {len(eqs.assignments)} equations, of which "
-             f"{len(eqs.assignments) - len(se.compact)} are identities (junction and port equalities).")
-    rows = [f"{tx.names[a.target]} &:= {tx(a.expr)}" for a in eqs.assignments]
-    if rows:
-        L += [r"\begin{align*}", " \\\\\n".join(rows), r"\end{align*}"]
-    for title, rows in _hybrid_rows(se):
+    kept = [a for a in se.compact if not isinstance(a, ImplicitBlock)]
+    if hide_identities:
+        L.append(f"Evaluated top to bottom; the {len(eqs.assignments) - len(se.compact)} identities "
+                 "(junction and port equalities) are substituted.")
+        shown = kept
+    else:
+        L.append(f"Evaluated top to bottom; {len(eqs.assignments)} equations, of which "
+                 f"{len(eqs.assignments) - len(se.compact)} are identities (junction and port equalities).")
+        shown = eqs.assignments
+    L += _align(lay, [(tx.names[a.target], ":=", a.expr, None) for a in shown])
+    solved = {a.target for a in eqs.assignments if a.expr.has(Ddt)}
+    if solved and not hide_identities:
+        L.append(r"\subsection*{Derivative causality, eliminated}")
+        L.append("The rates of the storages in derivative causality, solved in terms of the states.")
+        L += _align(lay, [(tx.names[a.target], ":=", a.expr, None) for a in kept if a.target in solved])
+    for title, hrows in _hybrid_rows(se):
         L.append(r"\subsection*{" + tex_text(title) + "}")
         lines = []
-        for lhs, expr, note in rows:
+        for lhs, expr, note in hrows:
             left = lhs if isinstance(lhs, str) else tx.names.get(lhs, latex_name(str(lhs)))
             left = r"\text{guard}" if left == "guard" else left
-            lines.append(f"{left} &{'=' if left == '0' or 'guard' in left else ':='} {tx(expr)}")
-        L += [r"\begin{align*}", " \\\\\n".join(lines), r"\end{align*}"]
+            lines.append((left, "=" if left == "0" or "guard" in left else ":=", expr, None))
+        L += _align(lay, lines)
     L.append(r"\subsection*{State equations}")
     if eqs.states:
-        rows = [f"{tx.dot(s)} &= {tx(f)}" for s, f in zip(eqs.states, se.f)]
-        L += [r"\begin{align*}", " \\\\\n".join(rows), r"\end{align*}"]
+        rows, compact = [], 0
+        for s, f, r in zip(eqs.states, se.f, se.rates):
+            room = TEXT_WIDTH_PT - width_pt(tx.dot(s)) - _ALIGN_GAP_PT
+            small = sp.count_ops(f) < 60 * _SUBSTITUTED_ROWS and width_pt(tx(f)) <= _SUBSTITUTED_ROWS * room
+            compact += not small
+            rows.append((tx.dot(s), "=", f if small else r.xreplace(alias) if alias else r, None))
+        if compact:
+            L.append(f"{compact} of the {len(eqs.states)} rates are written in terms of the sorted causal "
+                     "equations' variables, since substituted they run over more than "
+                     f"{_SUBSTITUTED_ROWS} lines.")
+        L += _align(lay, rows)
     if not fragment:
         L.append(r"\end{document}")
     return "\n".join(L) + "\n"

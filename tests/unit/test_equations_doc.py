@@ -14,7 +14,7 @@ from sympy.parsing.sympy_parser import parse_expr, standard_transformations
 
 import bgc
 from bgc.api import model_files
-from bgc.codegen.equations_doc import render_equations, tex_text
+from bgc.codegen.equations_doc import dotted, render_equations, tex_text, tex_unit
 from bgc.errors import ModelError
 from bgc.naming import latex_name, py_name, sym
 
@@ -23,18 +23,6 @@ MODELS = ROOT / "models"
 ALL_MODEL_FILES = model_files([MODELS], submodels=False) if MODELS.is_dir() else []
 MODEL_FILES = per_model(ALL_MODEL_FILES)   # every model with --slow (tests/model_subset.py)
 IDS = [f.relative_to(MODELS).as_posix() for f in MODEL_FILES]
-# Models whose LaTeX is too wide for TeX ("Dimension too large"): the solution of their
-# derivative-causality elimination is printed unsimplified (~37 000 characters a line).
-# Known, not hidden: strict xfails, so a fix shows; readable LaTeX (intermediate symbols,
-# line breaks) is the open work that removes them.
-# The 6-DOF wheel's composite-slip tyre law, written out in the states (level and steer
-# rotations of the hub momenta inside the magic formula), is one line wider than TeX's
-# largest dimension.
-TOO_WIDE_FOR_TEX = {"driveline/psd_rig.yaml", "vehicle/four_wheel_vehicle.yaml", "vehicle/wheel_6dof_on_road.yaml"}
-# Models whose printed laws of the gas-convection field (models/lib/gas_convection.yaml,
-# its signals written out in every flow) make one line longer than TeX's input buffer
-# (200 000 characters): the same open work.
-TOO_LONG_FOR_TEX = {"fuelcell/sofc_cell.yaml", "thermofluid/gas_mixing_rig.yaml"}
 QUARTER_CAR = MODELS / "quarter_car.yaml"
 PDFLATEX = shutil.which("pdflatex")
 needs_pdflatex = pytest.mark.skipif(PDFLATEX is None, reason="pdflatex is not installed")
@@ -55,18 +43,32 @@ def _se(path: Path):
     return se
 
 
-def _pdflatex(tex: str, folder: Path, name: str = "doc") -> None:
+# The widest line allowed past the text width. TeX itself warns from \hfuzz = 0.1 pt; the
+# layout estimates printed widths from glyph counts, and 5 pt (1.8 mm, a third of a
+# letter) into a 2 cm margin is not visible on a printed page, while any symbol or
+# term run into the margin is wider than that.
+OVERFULL_PT = 5.0
+OVERFULL = re.compile(r"^Overfull \\hbox \(([0-9.]+)pt too wide\)", re.M)
+
+
+def _pdflatex(tex: str, folder: Path, name: str = "doc") -> str:
+    """Compile tex with pdflatex in folder; the log."""
     src = folder / f"{name}.tex"
     src.write_text(tex, encoding="utf-8")
     proc = subprocess.run([PDFLATEX, "-interaction=nonstopmode", "-halt-on-error", "-no-shell-escape",
                            f"{name}.tex"], cwd=folder, capture_output=True, text=True, errors="replace",
-                          timeout=120)
+                          timeout=300)
     log = (folder / f"{name}.log")
     text = log.read_text(encoding="utf-8", errors="replace") if log.exists() else proc.stdout
     errors = [line for line in text.splitlines() if line.startswith("!")]
     assert proc.returncode == 0 and (folder / f"{name}.pdf").exists(), (
         f"pdflatex failed on {name}.tex: {errors or text[-2000:]}")
     assert not errors, errors
+    return text
+
+
+def _widest_overfull(log: str) -> float:
+    return max((float(w) for w in OVERFULL.findall(log)), default=0.0)
 
 
 # ------------------------------------------------------------ every model, every format
@@ -101,7 +103,7 @@ def test_markdown(path):
         assert f"\n{head}\n" in out, head
     for i, s in enumerate(eqs.states):
         assert f"\n{i + 1}. `{s.name}` — " in out
-        assert r"\dot{" + latex_name(s.name) + "}" in out
+        assert dotted(latex_name(s.name)) in out
     assert out.count("$$") % 2 == 0
 
 
@@ -117,24 +119,67 @@ def test_latex_document_and_fragment(path):
     assert frag in body
     assert doc.count(r"\begin{align*}") == doc.count(r"\end{align*}")
     for s in se.equations.states:
-        assert r"\dot{" + latex_name(s.name) + "}" in doc
+        assert dotted(latex_name(s.name)) in doc
     # symbols are typeset through latex_name, never as Python identifiers
     assert "__" not in doc
 
 
 @needs_pdflatex
-@pytest.mark.parametrize("path", [pytest.param(f, marks=pytest.mark.xfail(
-    strict=True, reason="too wide or too long for TeX: expressions printed unsimplified"))
-    if i in TOO_WIDE_FOR_TEX | TOO_LONG_FOR_TEX else f for f, i in zip(MODEL_FILES, IDS)], ids=IDS)
-def test_latex_document_compiles(path, tmp_path):
-    _pdflatex(render_equations(_se(path), "latex"), tmp_path, path.stem)
+@pytest.mark.parametrize("path", MODEL_FILES, ids=IDS)
+def test_latex_document_compiles_within_the_page(path, tmp_path):
+    """Every model's document compiles and no line runs more than OVERFULL_PT past the text."""
+    log = _pdflatex(render_equations(_se(path), "latex"), tmp_path, path.stem)
+    assert _widest_overfull(log) <= OVERFULL_PT, [m.group(0) for m in re.finditer(
+        r"^Overfull \\hbox.*\n.*", log, re.M)][:5]
+
+
+@needs_pdflatex
+def test_overfull_check_catches_a_long_line(tmp_path):
+    wide = "+".join(f"x_{{{i}}}" for i in range(200))
+    doc = "\n".join([r"\documentclass{article}", r"\usepackage{amsmath}", r"\begin{document}",
+                     r"\begin{align*}", "y &= " + wide, r"\end{align*}", r"\end{document}", ""])
+    assert _widest_overfull(_pdflatex(doc, tmp_path)) > 100
+
+
+@needs_pdflatex
+def test_units_typeset_without_siunitx(tmp_path):
+    """The tables' units compile with the fallback as well as with siunitx (whichever the host has)."""
+    doc = render_equations(_se(QUARTER_CAR), "latex")
+    assert r"\unit{N.s/m}" in doc
+    fallback = doc.replace(r"\IfFileExists{siunitx.sty}", r"\IfFileExists{no-such-package.sty}")
+    assert fallback != doc
+    for name, tex in (("host", doc), ("fallback", fallback)):
+        assert _widest_overfull(_pdflatex(tex, tmp_path, name)) <= OVERFULL_PT
+
+
+def test_unit_text():
+    assert tex_unit("kg*m**2") == r"\unit{kg.m^{2}}"
+    assert tex_unit("N*s/m") == r"\unit{N.s/m}"
+    assert tex_unit("1/s**(-1)") == r"\unit{1/s^{-1}}"
+    assert tex_unit("") == ""
+    assert tex_unit("degC & 50%") == r"degC \& 50\%"     # not unit text: escaped as text
+
+
+@needs_pdflatex
+@pytest.mark.parametrize("stem", ["quarter_car", "slider_crank"])
+def test_hidden_identities_compile_and_drop_the_equalities(stem, tmp_path):
+    path = next(f for f in ALL_MODEL_FILES if f.stem == stem)
+    se = _se(path)
+    full = render_equations(se, "latex")
+    short = render_equations(se, "latex", hide_identities=True)
+    body = short[short.index("Sorted causal equations"):short.index("State equations")]
+    identities = [a for a in se.equations.assignments if isinstance(a.expr, sp.Symbol)]
+    assert identities and len(short) < len(full)
+    for a in identities:
+        assert f"{latex_name(a.target.name)} &:= {latex_name(a.expr.name)} " not in body
+    assert _widest_overfull(_pdflatex(short, tmp_path, stem)) <= OVERFULL_PT
 
 
 @needs_pdflatex
 def test_latex_fragments_compile_inside_a_host_document(tmp_path):
-    """Fragments need only amsmath from the host document."""
-    frags = [render_equations(_compiled(p), "latex", fragment=True) for p, i in zip(MODEL_FILES, IDS)
-             if not isinstance(_compiled(p), ModelError) and i not in TOO_WIDE_FOR_TEX]
+    """Fragments need amsmath, longtable and a \\unit command (siunitx's) from the host document."""
+    frags = [render_equations(_compiled(p), "latex", fragment=True) for p in MODEL_FILES
+             if not isinstance(_compiled(p), ModelError)]
     # the V8 engine's fragment (~1 MB) alone exceeds TeX's main memory in a host document;
     # its standalone document compiles (test_latex_document_compiles)
     frags = [f for f in frags if len(f) < 500_000]
@@ -149,7 +194,8 @@ def test_latex_fragments_compile_inside_a_host_document(tmp_path):
         chunks[-1].append(f)
         size += len(f)
     for k, chunk in enumerate(chunks):
-        tex = "\n".join([r"\documentclass{article}", r"\usepackage{amsmath}", r"\begin{document}",
+        tex = "\n".join([r"\documentclass{article}", r"\usepackage{amsmath}", r"\usepackage{longtable}",
+                         r"\providecommand\unit[1]{\ensuremath{\mathrm{#1}}}", r"\begin{document}",
                          *chunk, r"\end{document}", ""])
         _pdflatex(tex, tmp_path, f"host{k}")
 
@@ -158,8 +204,8 @@ def test_latex_fragments_compile_inside_a_host_document(tmp_path):
 def test_quarter_car_symbols_are_readable():
     doc = render_equations(_se(QUARTER_CAR), "latex")
     assert "m_{s}" in doc and "k_{t}" in doc and "c_{s}" in doc
-    assert r"\dot{p_{body}}" in doc and r"\dot{q_{tyre}}" in doc
-    assert "p_{body}" in doc and "f_{b2}" in doc
+    assert r"\dot{p}_{\mathrm{body}}" in doc and r"\dot{q}_{\mathrm{tyre}}" in doc
+    assert r"p_{\mathrm{body}}" in doc and "f_{b2}" in doc
     for raw in (r"\mathrm{ms}", r"\mathrm{kt}", "body.p", "body__p"):
         assert raw not in doc, raw
 
@@ -189,20 +235,28 @@ def test_greek_parameter_and_dotted_state_are_typeset(tmp_path):
     path.write_text(SKYHOOK, encoding="utf-8")
     se = bgc.compile_model(path)
     doc = render_equations(se, "latex")
-    assert r"\alpha_{sky}" in doc
-    assert r"\dot{p_{body}}" in doc
+    assert r"\alpha_{\mathrm{sky}}" in doc
+    assert r"\dot{p}_{\mathrm{body}}" in doc
     assert "m_{b}" in doc
-    assert "alpha_sky" not in doc.replace(r"\alpha_{sky}", "")
+    assert "alpha_sky" not in doc.replace(r"\alpha_{\mathrm{sky}}", "")
     md = render_equations(se, "markdown")
-    assert r"\alpha_{sky}" in md and "`alpha_sky`" in md      # the table keeps the model name
+    assert r"\alpha_{\mathrm{sky}}" in md and "`alpha_sky`" in md      # the table keeps the model name
     if PDFLATEX:
         _pdflatex(doc, tmp_path, "skyhook")
 
 
 def test_latex_name_examples_from_the_brief():
     assert latex_name("ms") == "m_{s}"
-    assert latex_name("alpha_sky") == r"\alpha_{sky}"
-    assert latex_name("body.p") == "p_{body}"
+    assert latex_name("alpha_sky") == r"\alpha_{\mathrm{sky}}"
+    assert latex_name("body.p") == r"p_{\mathrm{body}}"
+    assert latex_name("front_left.tyre.q") == r"q_{\mathrm{front\_left},\mathrm{tyre}}"
+    assert latex_name("b2.e") == "e_{b2}"          # a bond's number reads as a symbol: italic
+
+
+def test_dot_sits_on_the_letter():
+    assert dotted(r"q_{\mathrm{tyre}}") == r"\dot{q}_{\mathrm{tyre}}"
+    assert dotted("x") == r"\dot{x}"
+    assert dotted(r"{J_{w}}^{(\mathrm{front})}") == r"\dot{{J_{w}}^{(\mathrm{front})}}"
 
 
 def test_tex_text_keeps_non_ascii_text():

@@ -14,9 +14,9 @@ from bgc.naming import IDENT, RESERVED, TIME, latex_name, py_name, sym, valid_na
     ("ms", "m_{s}"),
     ("kt", "k_{t}"),
     ("J", "J"),
-    ("alpha_sky", r"\alpha_{sky}"),
-    ("body.p", "p_{body}"),
-    ("gear.in.f", "f_{gear,in}"),
+    ("alpha_sky", r"\alpha_{\mathrm{sky}}"),
+    ("body.p", r"p_{\mathrm{body}}"),
+    ("gear.in.f", r"f_{\mathrm{gear},\mathrm{in}}"),
     # short names: first letter, the rest as a subscript
     ("ks", "k_{s}"),
     ("cs", "c_{s}"),
@@ -31,10 +31,10 @@ from bgc.naming import IDENT, RESERVED, TIME, latex_name, py_name, sym, valid_na
     ("J_rotor", r"J_{\mathrm{rotor}}"),
     ("v_road", r"v_{\mathrm{road}}"),
     ("r_s", "r_{s}"),
-    # bond and element variables: variable, owner as subscript, underscores escaped
+    # bond and element variables: variable, owner as subscript (upright when a word), underscores escaped
     ("b10.f", "f_{b10}"),
-    ("j_t.e", r"e_{j\_t}"),
-    ("l_a.p", r"p_{l\_a}"),
+    ("j_t.e", r"e_{\mathrm{j\_t}}"),
+    ("l_a.p", r"p_{\mathrm{l\_a}}"),
 ])
 def test_latex_name(name, tex):
     assert latex_name(name) == tex
@@ -58,7 +58,7 @@ def test_latex_name_renders_in_sympy():
     """The names plug into sympy.latex(symbol_names=...) as bgc's equation export uses them."""
     ms, body_p = sym("ms"), sym("body.p")
     out = sp.latex(body_p / ms, symbol_names={ms: latex_name("ms"), body_p: latex_name("body.p")})
-    assert out == r"\frac{p_{body}}{m_{s}}"
+    assert out == r"\frac{p_{\mathrm{body}}}{m_{s}}"
 
 
 @pytest.mark.parametrize("word", ["bore", "mass"])
@@ -99,6 +99,6 @@ def test_sym_is_real_cached_and_t_is_time():
 
 def test_latex_of_instance_names():
     from bgc.naming import latex_name
-    assert latex_name("front.wheel.p") == "p_{front,wheel}"       # a variable of an element inside
+    assert latex_name("front.wheel.p") == r"p_{\mathrm{front},\mathrm{wheel}}"       # a variable of an element inside
     assert latex_name("front.J_w") == "{J_{w}}^{(\\mathrm{front})}"  # an instance's parameter
     assert latex_name("car.front.slip") == "{\\mathrm{slip}}^{(\\mathrm{car.front})}"
