@@ -80,7 +80,8 @@ def linearize(
         print(f"  {o} / {i}:\n    num: {_fmt_poly(num)}\n    den: {_fmt_poly(den)}")
 
 
-def _poly_tex(c) -> str:
+def _poly_terms(c) -> list[str]:
+    """The terms of a polynomial in s, highest power first, each with its sign."""
     n = len(c) - 1
     terms = []
     for k, x in enumerate(c):
@@ -88,18 +89,108 @@ def _poly_tex(c) -> str:
             continue
         p = n - k
         s = "" if p == 0 else ("s" if p == 1 else f"s^{{{p}}}")
-        coef = f"{abs(x):.6g}" if (abs(x) != 1 or p == 0) else ""
+        coef = _coef_tex(abs(x)) if (abs(x) != 1 or p == 0) else ""
         terms.append(("-" if x < 0 else "+") + f" {coef}{s}")
-    text = " ".join(terms).lstrip("+ ").strip()
+    return terms
+
+
+def _coef_tex(x: float) -> str:
+    """6 significant digits; 5.2e+07 as 5.2\\cdot 10^{7}\\,."""
+    text = f"{x:.6g}"
+    if "e" not in text:
+        return text
+    mant, exp = text.split("e")
+    return f"{mant} \\cdot 10^{{{int(exp)}}}\\,"
+
+
+def _poly_tex(c) -> str:
+    text = " ".join(_poly_terms(c)).lstrip("+ ").strip()
     return text or "0"
 
 
-def _latex(lm, tfs) -> str:
+def _poly_rows(c, room: float) -> list[str]:
+    """The polynomial in rows of at most `room` points (broken between terms)."""
+    from ..codegen.latex_layout import width_pt
+    rows, line = [], ""
+    for t in _poly_terms(c) or ["0"]:
+        if line and width_pt(line + t) > room:
+            rows.append(line)
+            line = ""
+        line = (line + " " + t) if line else (t[2:] if t.startswith("+ ") and not rows else t)
+    return rows + [line]
+
+
+def _tf_rows(tfs) -> list[str]:
+    """One row per transfer function; one too wide for the page names its numerator N_k and
+    denominator D_k and lists them below, broken over lines (a denominator shared by
+    several functions is listed once)."""
+    from ..codegen.latex_layout import TEXT_WIDTH_PT, align_rows, width_pt
     from ..naming import latex_name
-    lines = [r"\begin{align*}"]
-    rows = [f"\\frac{{{latex_name(o)}}}{{{latex_name(i)}}}(s) &= \\frac{{{_poly_tex(num)}}}{{{_poly_tex(den)}}}"
-            for o, i, num, den in tfs]
-    lines.append(" \\\\\n".join(rows))
+    out, dens = [], {}
+    for k, (o, i, num, den) in enumerate(tfs, start=1):
+        lhs = f"\\frac{{{latex_name(o)}}}{{{latex_name(i)}}}(s)"
+        whole = f"\\frac{{{_poly_tex(num)}}}{{{_poly_tex(den)}}}"
+        if width_pt(lhs) + width_pt(whole) + 30 <= TEXT_WIDTH_PT:
+            out.append(f"{lhs} &= {whole}")
+            continue
+        key = tuple(den)
+        new_den = key not in dens
+        d = dens.setdefault(key, len(dens) + 1)
+        out.append(f"{lhs} &= \\frac{{N_{{{k}}}(s)}}{{D_{{{d}}}(s)}}")
+        room = TEXT_WIDTH_PT - 90
+        out.append(align_rows(f"N_{{{k}}}(s)", "=", _poly_rows(num, room)))
+        if new_den:
+            out.append(align_rows(f"D_{{{d}}}(s)", "=", _poly_rows(den, room)))
+    return out
+
+
+# columns of a matrix per printed block: 10 entries of 4 significant digits fit the text
+# width, and amsmath's bmatrix takes at most 10 columns (MaxMatrixCols)
+_MATRIX_COLUMNS = 10
+
+
+def _number_tex(x: float) -> str:
+    """4 significant digits; 1.6e+05 as 1.6\\cdot 10^{5}."""
+    text = f"{x:.4g}"
+    if "e" not in text:
+        return text
+    mant, exp = text.split("e")
+    return f"{mant} \\cdot 10^{{{int(exp)}}}"
+
+
+def _bmatrix(M, cols) -> str:
+    rows = [" & ".join(_number_tex(x) for x in r[cols]) for r in M]
+    return r"\begin{bmatrix}" + " \\\\ ".join(rows or ["~"]) + r"\end{bmatrix}"
+
+
+def _vector(names, tex) -> str:
+    return r"\begin{bmatrix}" + " \\\\ ".join(tex(n) for n in names) + r"\end{bmatrix}"
+
+
+def _latex(lm, tfs) -> str:
+    """The state space (x, u, y named; A, B, C, D numeric at the operating point, in blocks of
+    columns), then every transfer function: align* environments for a host document."""
+    import numpy as np
+    from ..naming import latex_name
+    lines = [r"\begin{align*}",
+             r"\dot{x} &= A x + B u, & y &= C x + D u, \\",
+             "x &= " + _vector(lm.states, latex_name) + ", & u &= " + _vector(lm.inputs, latex_name)
+             + ", & y &= " + _vector(lm.outputs, latex_name), r"\end{align*}"]
+    for name in "ABCD":
+        M = np.atleast_2d(getattr(lm, name))
+        n = M.shape[1]
+        blocks = [slice(k, min(k + _MATRIX_COLUMNS, n)) for k in range(0, max(n, 1), _MATRIX_COLUMNS)]
+        lines.append(r"\begin{align*}")
+        rows = []
+        for b in blocks:
+            head = name if len(blocks) == 1 else f"{name}_{{:,{b.start + 1}..{b.stop}}}"
+            rows.append(f"{head} &= " + (_bmatrix(M, b) if M.size else r"\text{(empty)}"))
+        lines.append(" \\\\\n".join(rows))
+        lines.append(r"\end{align*}")
+    if not tfs:
+        return "\n".join(lines)
+    lines.append(r"\begin{align*}")
+    lines.append(" \\\\\n".join(_tf_rows(tfs)))
     lines.append(r"\end{align*}")
     return "\n".join(lines)
 

@@ -10,6 +10,8 @@ from __future__ import annotations
 
 import json
 import re
+import shutil
+import subprocess
 from pathlib import Path
 
 import numpy as np
@@ -93,6 +95,32 @@ def test_linearize_latex(capsys):
     # the denominator printed with 6 significant digits, highest power first
     assert "s^{4} + 31.3056s^{3} + 4955.56s^{2} + 18148.1s + 296296" in out
     assert "18148.1s + 296296}" in out
+
+
+@pytest.mark.skipif(shutil.which("pdflatex") is None, reason="pdflatex is not installed")
+@pytest.mark.parametrize("model", [PASSIVE, ROOT / "models" / "steering" / "epas_rig.yaml"],
+                         ids=["passive_quarter_car", "epas_rig"])
+def test_linearize_latex_matrices_compile(capsys, tmp_path, model):
+    """A, B, C, D as bmatrix with x, u, y named; a model of more than 10 states has its
+    matrices in blocks of 10 columns (bmatrix's limit); the fragment compiles in a host
+    document with no line more than 5 pt past the text width."""
+    rc, out, err = bgc(capsys, "linearize", model, "--format", "latex")
+    assert rc == 0, err
+    for name in "ABCD":
+        assert re.search(rf"^{name}(_{{[^}}]*}})? &= \\begin{{bmatrix}}", out, re.M), name
+    assert r"x &= \begin{bmatrix}" in out
+    assert max(len(row.split("&")) for row in re.findall(r"\\begin\{bmatrix\}(.*?)\\end", out)
+               for row in row.split(r"\\")) <= 10
+    doc = "\n".join([r"\documentclass[10pt]{article}", r"\usepackage[margin=2cm]{geometry}",
+                     r"\usepackage{amsmath}", r"\allowdisplaybreaks", r"\begin{document}", out,
+                     r"\end{document}", ""])
+    (tmp_path / "lin.tex").write_text(doc, encoding="utf-8")
+    proc = subprocess.run(["pdflatex", "-interaction=nonstopmode", "-halt-on-error", "-no-shell-escape",
+                           "lin.tex"], cwd=tmp_path, capture_output=True, text=True, timeout=120)
+    log = (tmp_path / "lin.log").read_text(encoding="utf-8", errors="replace")
+    assert proc.returncode == 0, [ln for ln in log.splitlines() if ln.startswith("!")]
+    widths = [float(w) for w in re.findall(r"Overfull \\hbox \(([0-9.]+)pt too wide\)", log)]
+    assert max(widths, default=0.0) <= 5.0, widths
 
 
 def test_set_changes_a_parameter(capsys):
