@@ -166,6 +166,8 @@ def export_equations(
     model: Path = typer.Argument(..., metavar="MODEL", help="model file, or - to read it from standard input"),
     fmt: EqFormat = typer.Option(EqFormat.latex, "--format", help="latex, markdown or text"),
     fragment: bool = typer.Option(False, "--fragment", help="LaTeX body only, no document preamble"),
+    hide_identities: bool = typer.Option(False, "--hide-identities",
+                                         help="LaTeX: substitute the junction and port equalities, do not list them"),
     output: Optional[Path] = typer.Option(None, "-o", "--output", metavar="FILE",
                                           help="file to write (default, or -: standard output)"),
 ) -> None:
@@ -174,7 +176,7 @@ def export_equations(
     from ..codegen.equations_doc import render_equations
     path, text, _ = _model_text(model)
     se = api.compile_model(path, text=text)
-    _write_text(render_equations(se, fmt.value, fragment=fragment), output)
+    _write_text(render_equations(se, fmt.value, fragment=fragment, hide_identities=hide_identities), output)
 
 
 from . import export_c as _export_c  # noqa: E402,F401 - registers `bgc export c` and `bgc export fmu`
