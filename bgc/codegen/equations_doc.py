@@ -13,6 +13,7 @@ import sympy as sp
 from ..elements import REGISTRY
 from ..elements.storage import Ddt
 from ..ir import ImplicitBlock, StateEquations
+from .latex_vectors import vector_laws, vector_symbols
 from .latex_layout import TEXT_WIDTH_PT, Layout, align_rows, group_end, width_pt
 from ..naming import instance_latex, latex_name, sym
 
@@ -177,6 +178,17 @@ def _is_identity(a) -> bool:
     return isinstance(a.expr, sp.Symbol)
 
 
+def _substituted_within(r, defs: dict, tx, room: float, depth: int = 30):
+    """r with the sorted equations substituted level by level while it prints within room:
+    the rate as close to states, inputs and parameters as fits."""
+    for _ in range(depth):
+        nxt = r.xreplace(defs)
+        if nxt == r or sp.count_ops(nxt) > 60 * _SUBSTITUTED_ROWS or width_pt(tx(nxt)) > room:
+            break
+        r = nxt
+    return r
+
+
 def _align(lay: Layout, rows) -> list[str]:
     """align* of (lhs, relation, expr, note) rows, each right-hand side laid out to fit,
     the intermediates it needs listed before it."""
@@ -230,12 +242,15 @@ def _latex(se: StateEquations, fragment: bool, hide_identities: bool = False) ->
     alias = {k: v for k, v in se.outputs.items()} if hide_identities else {}
     L.append(r"\subsection*{Constitutive laws (in the assigned causality)}")
     rows = []
-    for el, kind, assigns in _laws(se):
+    for name, kind, assigns, vector in vector_laws(_laws(se)):
         for a in assigns:
             if hide_identities and (a.target in alias or _is_identity(a)):
                 continue
-            rows.append((tx.names[a.target], "=", a.expr.xreplace(alias) if alias else a.expr,
-                         f"{tex_text(kind.name)} {tex_text(el.name)}"))
+            lhs, rhs = a.target, a.expr.xreplace(alias) if alias else a.expr
+            if vector:   # the three components' one law, in bold vectors
+                lhs, rhs = vector_symbols(lhs, name, tx.names), vector_symbols(rhs, name, tx.names)
+            rows.append((tx.names[lhs], "=", rhs,
+                         f"{tex_text(kind.name)} {tex_text(name)}" + (" (x, y, z)" if vector else "")))
     L += _align(lay, rows)
     L.append(r"\subsection*{Sorted causal equations}")
     kept = [a for a in se.compact if not isinstance(a, ImplicitBlock)]
@@ -264,15 +279,16 @@ def _latex(se: StateEquations, fragment: bool, hide_identities: bool = False) ->
     L.append(r"\subsection*{State equations}")
     if eqs.states:
         rows, compact = [], 0
+        defs = {a.target: a.expr for a in kept}
         for s, f, r in zip(eqs.states, se.f, se.rates):
-            room = TEXT_WIDTH_PT - width_pt(tx.dot(s)) - _ALIGN_GAP_PT
-            small = sp.count_ops(f) < 60 * _SUBSTITUTED_ROWS and width_pt(tx(f)) <= _SUBSTITUTED_ROWS * room
+            room = _SUBSTITUTED_ROWS * (TEXT_WIDTH_PT - width_pt(tx.dot(s)) - _ALIGN_GAP_PT)
+            small = sp.count_ops(f) < 60 * _SUBSTITUTED_ROWS and width_pt(tx(f)) <= room
             compact += not small
-            rows.append((tx.dot(s), "=", f if small else r.xreplace(alias) if alias else r, None))
+            rows.append((tx.dot(s), "=", f if small else _substituted_within(r, defs, tx, room), None))
         if compact:
-            L.append(f"{compact} of the {len(eqs.states)} rates are written in terms of the sorted causal "
-                     "equations' variables, since substituted they run over more than "
-                     f"{_SUBSTITUTED_ROWS} lines.")
+            L.append(f"{compact} of the {len(eqs.states)} rates run over more than {_SUBSTITUTED_ROWS} lines "
+                     "when substituted down to states, inputs and parameters; they are written in terms "
+                     "of the sorted causal equations' variables, substituted as far as fits.")
         L += _align(lay, rows)
     if not fragment:
         L.append(r"\end{document}")

@@ -316,3 +316,19 @@ def test_quarter_car_state_equations_mean_newtons_laws():
 def test_meaning_check_catches_a_wrong_sign():
     names = ["wheel.p", "mu", "v_road"]
     assert sp.simplify(_parse("v_road - wheel.p/mu", names) - _parse("v_road + wheel.p/mu", names)) != 0
+
+
+# ------------------------------------------------------------ multibonds in vector form
+def test_vector_element_laws_print_once_in_bold():
+    """The rigid body's translational inertia (one mass for x, y, z) is one vector law; its
+    rotational inertias (Jx, Jy, Jz differ) stay three scalar laws."""
+    path = next(f for f in ALL_MODEL_FILES if f.stem == "free_rigid_body")
+    doc = render_equations(_se(path), "latex")
+    laws = doc[doc.index("Constitutive laws"):doc.index("Sorted causal equations")]
+    assert r"\mathbf{f}_{\mathrm{body},P} &= \frac{\mathbf{p}_{\mathrm{body},P}}" in laws
+    assert r"\text{I body.P (x, y, z)}" in laws
+    for c in "xyz":
+        assert rf"f_{{\mathrm{{body}},P,{c}}} &=" not in laws        # merged
+        assert rf"f_{{\mathrm{{body}},H,{c}}} &=" in laws            # its own law per component
+    # the sorted equations keep every component
+    assert r"f_{\mathrm{body},P,y} &:=" in doc
