@@ -2,6 +2,17 @@
 # Straight ABS stop from 100 km/h (27.78 m/s) with models/vehicle/four_wheel_vehicle_abs.yaml
 # on dry tarmac: the run starts at speed with the wheels rolling and the springs and tyres
 # at their static deflections, the set speed held, and the driver brakes at t = 0.2 s.
+#
+# Results (tests/validation/test_four_wheel_vehicle_abs.py): the car stops at t = 3.059 s,
+# 39.19 m after the braking instant (27.75 m/s there), mean deceleration 9.67 m/s^2. The
+# Newton bound with the tyres at their friction peak D = 1 on the recorded loads, plus the
+# drag, is 38.89 m (bound/distance 0.992; with the loads at m g, the closed form
+# m/(2c) ln((D m g + c v0^2)/(D m g + c v_stop^2)), also 38.89 m). The commands change 700
+# (front) and 794 (rear) times; from the end of the first cycle down to 5 m/s every slip
+# stays within the band and its one-sample margins (at most 94 % of a margin used); the
+# largest slip above 1 m/s is 0.34 front, 0.41 rear (no wheel locks). The body pitches
+# 0.081 rad nose down and a rear tyre's load falls to 773 N. Energy audit 3.8e-9.
+# Radau: 12.7 s CPU here (LSODA at rtol 1e-7 takes half, with an audit residual of 4e-6).
 bgc: 1
 scenario: four_wheel_vehicle_abs_stop
 model: four_wheel_vehicle_abs.yaml

@@ -2,6 +2,13 @@
 # ABS braking in a turn with models/vehicle/four_wheel_vehicle_abs.yaml: at 50 km/h
 # (13.88 m/s) the road-wheel angle is ramped to 0.05 rad between 1 s and 1.2 s (steering
 # wheel 1.25 rad) and held; the driver brakes at t = 4 s in the steady turn.
+#
+# Results (tests/validation/test_four_wheel_vehicle_abs.py): steady turn before braking
+# 13.87 m/s, yaw rate 0.221 rad/s, lateral acceleration 3.06 m/s^2 (path curvature r/u =
+# 0.0159 1/m). Braked, the car keeps turning: the curvature dips to 0.75 of that while the
+# load moves forward (first 0.1 s), then grows as the car slows (less understeer); it stops
+# at t = 5.462 s. No wheel locks (largest slip above 1 m/s: 0.34 front, 0.44 rear), every
+# slip within the band's one-sample margins down to 5 m/s. Energy audit 3.3e-10.
 bgc: 1
 scenario: four_wheel_vehicle_abs_turn
 model: four_wheel_vehicle_abs.yaml

@@ -30,7 +30,8 @@ IDS = [f.relative_to(MODELS).as_posix() for f in MODEL_FILES]
 # The 6-DOF wheel's composite-slip tyre law, written out in the states (level and steer
 # rotations of the hub momenta inside the magic formula), is one line wider than TeX's
 # largest dimension.
-TOO_WIDE_FOR_TEX = {"driveline/psd_rig.yaml", "vehicle/four_wheel_vehicle.yaml", "vehicle/wheel_6dof_on_road.yaml"}
+TOO_WIDE_FOR_TEX = {"driveline/psd_rig.yaml", "vehicle/four_wheel_vehicle.yaml", "vehicle/wheel_6dof_on_road.yaml",
+                    "vehicle/four_wheel_vehicle_abs.yaml", "vehicle/four_wheel_vehicle_epas.yaml"}
 # Models whose printed laws of the gas-convection field (models/lib/gas_convection.yaml,
 # its signals written out in every flow) make one line longer than TeX's input buffer
 # (200 000 characters): the same open work.
