@@ -22,8 +22,8 @@
 #     X and Y velocities, so in a turn it has a side component in body axes (13 N at
 #     0.23 rad of heading) that the bicycle model's drag along x has not.
 # Measured against the bicycle model (test_four_wheel_vehicle_planar.py): steady yaw rate
-# 0.046281 rad/s (bicycle 0.046288), steady lateral velocity of the centre of mass
-# 0.034100 m/s (0.034117); driven by this run's road-wheel angle the bicycle model's yaw
+# 0.046281 rad/s (bicycle 0.046287), steady lateral velocity of the centre of mass
+# 0.034098 m/s (0.034115); driven by this run's road-wheel angle the bicycle model's yaw
 # rate and lateral velocity differ by at most 0.3 % and 0.4 % of their steady values.
 bgc: 1
 scenario: four_wheel_vehicle_planar
