@@ -58,7 +58,18 @@ class UnitTextError(ValueError):
 def registry():
     """The one UnitRegistry of bgc (created on first use: importing pint costs ~0.4 s)."""
     import pint
-    ureg = pint.UnitRegistry(autoconvert_offset_to_baseunit=False)
+    ureg = None
+    try:
+        # pint's own cache of the parsed definitions (beside the generated modules) builds the
+        # registry in ~0.02 s instead of ~0.17 s, paid by every command that checks units
+        from .codegen.cache import cache_dir
+        folder = cache_dir() / "pint"
+        folder.mkdir(parents=True, exist_ok=True)
+        ureg = pint.UnitRegistry(autoconvert_offset_to_baseunit=False, cache_folder=folder)
+    except Exception:   # an unwritable or damaged cache: parse the definitions as before
+        ureg = None
+    if ureg is None:
+        ureg = pint.UnitRegistry(autoconvert_offset_to_baseunit=False)
     ureg.define("@alias revolution = rev")  # pint knows revolution, not its short name
     return ureg
 
