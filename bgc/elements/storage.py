@@ -1,6 +1,8 @@
 """C and I: the energy-storing one-ports."""
 from __future__ import annotations
 
+from functools import lru_cache
+
 import sympy as sp
 
 from .registry import ElementKind, LawDecl, PortDecl, Storage
@@ -65,6 +67,19 @@ def stored_energy(integrand: sp.Expr, limits: tuple) -> sp.Expr | None:
     in the range: 1/(1 − q²) gives a constant iπ/2), or it fails the numerical check
     against quadrature. The caller warns, naming the element."""
     s, lo, hi = limits
+    # the same law in other instances (four wheels, a library part in many models) differs
+    # only in its symbols' names: integrate and check it once, in canonical symbols
+    free = sorted((sp.sympify(integrand).free_symbols | sp.sympify(lo).free_symbols
+                   | sp.sympify(hi).free_symbols) - {s}, key=str)
+    canon = {x: sp.Symbol(f"_bgc_e{i}", **x.assumptions0) for i, x in enumerate(free)}
+    canon[s] = sp.Symbol("_bgc_s", **s.assumptions0)
+    key = tuple(sp.sympify(e).xreplace(canon) for e in (integrand, lo, hi))
+    result = _stored_energy_canonical(canon[s], *key)
+    return None if result is None else result.xreplace({v: k for k, v in canon.items()})
+
+
+@lru_cache(maxsize=2048)
+def _stored_energy_canonical(s, integrand, lo, hi):
     for attempt in (_definite, _by_antiderivative):
         try:
             result = attempt(integrand, s, lo, hi)

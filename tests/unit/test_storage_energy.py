@@ -9,6 +9,16 @@ import pytest
 import sympy as sp
 
 from bgc.api import check_model
+from bgc.elements import storage
+
+
+@pytest.fixture(autouse=True)
+def fresh_energy_cache():
+    """Stored energies are cached per law in canonical symbols: the tests that replace
+    sympy's integrator must not see an energy computed before."""
+    storage._stored_energy_canonical.cache_clear()
+    yield
+    storage._stored_energy_canonical.cache_clear()
 
 MODEL = """\
 bgc: 1
@@ -91,8 +101,28 @@ def test_dead_zone_spring_energy_is_right_on_both_sides(tmp_path, law):
 def test_sympy_antiderivative_that_disagrees_with_quadrature_is_refused(monkeypatch):
     from bgc.elements import storage
     s, q = sp.symbols("s q", real=True)
-    monkeypatch.setattr(storage, "_by_antiderivative", lambda *a: q ** 2)   # wrong on purpose
-    monkeypatch.setattr(storage, "_definite", lambda *a: q ** 2)
+    wrong = lambda integrand, var, lo, hi: hi ** 2   # noqa: E731 (the upper limit squared: wrong on purpose)
+    monkeypatch.setattr(storage, "_by_antiderivative", wrong)
+    monkeypatch.setattr(storage, "_definite", wrong)
     assert storage.stored_energy(s, (s, 0, q)) is None
     monkeypatch.undo()
+    storage._stored_energy_canonical.cache_clear()
     assert storage.stored_energy(s, (s, 0, q)) == q ** 2 / 2
+
+
+def test_one_law_in_two_instances_is_integrated_once(monkeypatch):
+    """The energy is cached per law in canonical symbols: a second instance of the same
+    law (other symbol names) reuses it, and gets it back in its own symbols."""
+    calls = []
+    real = storage._definite
+    monkeypatch.setattr(storage, "_definite", lambda *a: calls.append(a) or real(*a))
+    s = sp.Dummy("s", real=True)
+    energies = []
+    for prefix in ("fl", "fr"):
+        q, k, b = sp.symbols(f"{prefix}.q {prefix}.k {prefix}.b", real=True)
+        law = k * (s - sp.Max(-b, sp.Min(b, s)))
+        energies.append((q, k, b, storage.stored_energy(law, (s, 0, q))))
+    assert len(calls) == 1
+    for q, k, b, energy in energies:
+        assert energy.free_symbols <= {q, k, b}
+        assert float(energy.subs({q: 2.0, k: 3.0, b: 0.5})) == pytest.approx(3.0 * 1.5 ** 2 / 2, abs=1e-12)
