@@ -615,9 +615,13 @@ def prepare(scenario_path: str | Path, overrides: dict | None = None, t_end: flo
         diags += d
         if sig is not None:
             sigs.append(sig)
-    from .initial_values import STEADY, initial_state, solve_steady, steady_states
+    from .initial_values import STEADY, bad_steady_key, initial_state, solve_steady, steady_states
     if isinstance(sc.initial, dict):
+        if bad_steady_key(sc.initial):
+            diags.append(error("BGC601", bad_steady_key(sc.initial), doc.span(("initial", STEADY)) if doc else None))
         for k, v in sc.initial.items():
+            if k == STEADY:
+                continue
             if k not in mod.STATES:
                 unknown("state", k, mod.STATES, ("initial", k))
             elif isinstance(v, str) and v.strip().lower() == STEADY and v != STEADY:
