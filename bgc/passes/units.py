@@ -270,6 +270,32 @@ def _solve(e, need, known: dict, ev: _Eval) -> dict:
     return {}
 
 
+def _dimensionless_arguments(e) -> list:
+    """The arguments of exp/log/trig functions in e, which must be dimensionless whatever
+    the unit of e: `_solve` cannot reach them through e's target, because such a function
+    is dimensionless however little is known of its argument (T = T_r·exp(θ(V, …)) says
+    nothing about V through T). A log in a sum with other logs (log(a) − log(b)) is left
+    out: only the product of their arguments need be dimensionless."""
+    out = []
+
+    def visit(x):
+        if isinstance(x, sp.Add):
+            logs = [a for a in x.args if isinstance(a.as_coeff_Mul()[1], sp.log) and a.as_coeff_Mul()[0].is_Rational]
+            grouped = set(logs) if len(logs) > 1 else set()
+            for a in x.args:
+                if a in grouped:
+                    visit(a.as_coeff_Mul()[1].args[0])   # inside the log: its own functions
+                else:
+                    visit(a)
+            return
+        if isinstance(x, _DIMLESS_FUNCS):
+            out.append(x.args[0])
+        for a in x.args:
+            visit(a)
+    visit(e)
+    return out
+
+
 # ---------------------------------------------------------------------------------------------
 # the pass
 
@@ -406,6 +432,7 @@ def infer_units(eqs, strict: bool = False) -> tuple[UnitTable, list[Diagnostic]]
     queue: deque = deque()
     queued: set = set()
     active = [True] * len(equations)
+    dimless_args = [_dimensionless_arguments(q.expr) for q in equations]
 
     def push(item):
         if item not in queued:
@@ -441,6 +468,11 @@ def infer_units(eqs, strict: bool = False) -> tuple[UnitTable, list[Diagnostic]]
         elif any(n not in known for n in q.names):
             for n, v in _solve(q.expr, known[q.target], known, ev).items():
                 put(n, v)
+        if any(n not in known for n in q.names):
+            for arg in dimless_args[i]:
+                if ev(arg) is None:
+                    for n, v in _solve(arg, U.dimensionless(), known, ev).items():
+                        put(n, v)
 
     def settle(last_resort):
         for i in range(len(equations)):

@@ -31,6 +31,11 @@
 # T = k_p e + k_i ∫e within ±T_max (back-calculation anti-windup). With the driven mass
 # m_t = m + 4 m_w and m_t r_w du/dt ≈ T the loop is s² + k_p/(m_t r_w) s + k_i/(m_t r_w):
 # k_p = 2 ζ ω_n m_t r_w, k_i = ω_n² m_t r_w with ω_n = 1 rad/s, ζ = 1.
+# Anti-windup: the integrator state i = ∫e [m] runs at di/dt = e + k_b (T − T_raw), the
+# clipped minus the unclipped torque, so k_b turns a torque into a speed error: 1/(N s)
+# (m/s per N m). It is Åström's tracking gain 1/(k_i T_t): k_b = 1/(N s) gives the
+# tracking time T_t = 1/(k_i k_b) ≈ 1.9 ms, far below the loop's 1 s, so the integrator
+# follows the limit at once.
 #
 # Parameters: the chapter's set (its reference [6]) is lost. A compact passenger car:
 # wheelbase L = 2.637 m (Volkswagen Golf VII, manufacturer data), 60/40 static front/rear
@@ -74,7 +79,7 @@ parameters:
   d_drv:  {value: 10.0, unit: N*m*s/rad, description: "driver's arm damping", source: "damping ratio 1 with J_st"}
   k_p:    {value: 1029.2, unit: N*m*s/m, description: "speed controller proportional gain", source: "2 m_t r_w (omega_n = 1 rad/s, zeta = 1)"}
   k_i:    {value: 514.6, unit: N*m/m, description: "speed controller integral gain", source: "m_t r_w"}
-  k_b:    {value: 1.0, unit: 1/s, description: "back-calculation anti-windup gain", source: "modelling choice"}
+  k_b:    {value: 1.0, unit: 1/(N*s), description: "back-calculation anti-windup gain: speed error (m/s) per N m of clipped torque", source: "modelling choice: tracking time 1/(k_i k_b) ≈ 1.9 ms"}
   T_max:  {value: 3000.0, unit: N*m, description: "largest drive (and engine-braking) torque at the carrier", source: "compact car in first gear"}
 instances:
   body: {model: ../lib/rigid_body_6dof.yaml,

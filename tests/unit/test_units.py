@@ -100,11 +100,10 @@ def test_the_grammar_check_can_fail():
 # ---------------------------------------------------------------------------------------------
 # every model: every recorded signal has a unit, and it is UDUNITS text
 
-# Unit warnings in shipped models, known and not hidden (strict xfails, so a fix shows):
-# the gas-mixture C-field's log((m1 R1 T_r/(V p_r))²) gets a dimensional argument from the
-# unit inference of the species signals bound into it; the four-wheel vehicle's speed
-# controller adds its anti-windup back-calculation (a torque) to the speed error.
-UNIT_WARNINGS_KNOWN = {"sofc_cell", "gas_mixing_rig", "four_wheel_vehicle"}
+# Unit warnings in shipped models, known and not hidden (strict xfails, so a fix shows).
+# None today: the gas mixture's log argument (a volume the pass did not infer) and the
+# four-wheel vehicle's anti-windup gain (now 1/(N s)) were fixed.
+UNIT_WARNINGS_KNOWN: set[str] = set()
 
 
 @pytest.mark.parametrize("path", [pytest.param(m, marks=pytest.mark.xfail(
@@ -346,3 +345,15 @@ def test_every_recorded_signal_of_the_generated_module_has_a_unit(path):
     assert len(c["DISCRETE_UNITS"]) == len(c["DISCRETE"]) and all(c["DISCRETE_UNITS"])
     texts = {*units.values(), *c["INPUT_UNITS"], *c["DISCRETE_UNITS"]}
     assert {t: udunits_problem(t) for t in texts if udunits_problem(t)} == {}
+
+
+def test_a_volume_known_only_from_a_log_argument_gets_its_unit():
+    # Nothing in gas_mixing_rig declares the vessels' volume, and their rigid walls are
+    # zero-flow sources; the gas law's log((m1 R1 T_r/(V p_r))²) alone says V is m³.
+    # Inferred through the temperature T = T_r·exp(θ) it was not (exp is dimensionless
+    # whatever its argument), and the walls' flow 0 became dimensionless: V in seconds.
+    r = check_model(ROOT / "models" / "thermofluid" / "gas_mixing_rig.yaml", simulation=False)
+    table, diags = infer_units(r.equations)
+    assert [d.headline() for d in diags] == []
+    assert table.text("va.gas.V.q") == "m^3" and table.text("rigid_a.f") == "m^3/s"
+    assert table.text("va.gas.V.e") == "Pa"
