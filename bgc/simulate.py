@@ -805,6 +805,41 @@ def make_functions(mod, params, inputs, audit: bool, hybrid: Hybrid | None = Non
     return fun, jac
 
 
+def solver_atol(atol: float, rtol: float, n: int, audit: bool, gross: float = 0.0, span: float = 0.0):
+    """The absolute tolerance per solver state: the scenario's for the model's states, and
+    for the two audit integrals (supplied, dissipated) rtol × span × the gross power at the
+    start (Σ|P| over the sources and dissipators), when that is larger than the scenario's.
+
+    The scenario's atol is made for the states' units. As the audit's, it held the energy
+    integrals to it absolutely, or to rtol of their NET value, and on an open thermofluid
+    model the steps shrank to that: the gross μ·ṁ flows through the reservoirs are ~1e3 W
+    against a net of a few W, and the dissipated power of its true-bond R-fields (power in
+    = power out) is rounding noise of ~1e-13 of their port powers, which the solver tried
+    to integrate to 1e-12 J (the SOFC cell: 160× the CPU time for 600 s). Both integrals
+    take the same tolerance because the balance compares them. Relative to the gross
+    energy throughput the audit is still held to rtol and keeps its error control (left
+    out of it, stick-slip friction went unresolved in the audit); a model starting at
+    rest (gross 0) keeps the scenario's atol. The compiled backends take this vector."""
+    if not audit:
+        return atol
+    audit_atol = max(float(atol), float(rtol) * float(gross) * float(span)) if math.isfinite(gross) else float(atol)
+    return np.concatenate([np.full(n, float(atol)), [audit_atol, audit_atol]])
+
+
+def _gross_power(mod, prep: Prepared) -> float:
+    """Σ|P| of the sources and dissipators at the start: the scale of the audit's
+    integrands before the cancellations between them."""
+    t0 = float(prep.t_eval[0])
+    u = [s.scalar(t0) for s in prep.inputs] + list(getattr(mod, "DISCRETE_INITIAL", ()))
+    try:
+        with np.errstate(all="ignore"):
+            pw = mod.powers(t0, np.asarray(prep.x0, float).reshape(-1, 1), np.asarray(u, float).reshape(-1, 1),
+                            tuple(prep.params))
+            return float(sum(abs(float(np.ravel(v)[0])) for v in pw.values()))
+    except (ValueError, ArithmeticError, TypeError, IndexError):
+        return 0.0
+
+
 def _audit_finite_at_start(mod, prep: Prepared, hybrid) -> bool:
     """Whether the audit powers are finite at the initial state. A reaction's dissipation
     A·ξ̇ is infinite while a product's amount is zero (its potential R T log(k q) is −∞):
@@ -856,10 +891,8 @@ def run_prepared(prep: Prepared, progress=None, timeout: float | None = None, in
     # check), not as numpy warnings that show lines of generated code
     with np.errstate(all="ignore"), warnings.catch_warnings():
         warnings.simplefilter("ignore", RuntimeWarning)
-        # the audit integrals are outputs, not dynamics: without their Jacobian rows (models with
-        # implicit blocks) keep them out of step-size control, or stiff runs crawl
-        blind = audit and not hasattr(mod, "audit_jac")
-        atol = np.concatenate([np.full(len(prep.x0), s.atol), [np.inf, np.inf]]) if blind else s.atol
+        atol = solver_atol(s.atol, s.rtol, len(prep.x0), audit, _gross_power(mod, prep) if audit else 0.0,
+                           float(prep.t_eval[-1] - prep.t_eval[0]))
         if fun is not None:
             outcome = (integrator or integrate_ode)(fun, jac, prep.t_eval[0], y0, prep.t_eval, bps, s.method,
                                                     s.rtol, atol, s.max_step, s.first_step, progress, names,

@@ -28,4 +28,4 @@ initial:
   C_I2.mass.q: "m_I*c_I*log(1076.30/T_0)"
 time: {end: 3000.0, dt: 0.5}
 solver: {method: Radau, rtol: 1.0e-8, atol: 1.0e-12}
-record: [states, efforts, flows, signals]
+record: [states, efforts, flows, powers, energies, signals]

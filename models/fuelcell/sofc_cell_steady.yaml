@@ -1,10 +1,8 @@
 # yaml-language-server: $schema=../../schemas/bgc-scenario.schema.json
 # Steady operation at the design point, 30 A (0.3 A/cm²), FU 0.8, OU 0.125: from a start
 # near the steady state, the gases settle within a second and the temperatures within
-# minutes (air at 873 K cooling the cell against the loss and reaction heat). The energy
-# audit is done by tests/validation/test_sofc.py from the recorded signals (the solver's
-# audit quadrature is not recorded: the gross enthalpy flows of the reservoirs, ~1e3 W,
-# make its step control crawl on the stiff gas modes).
+# minutes (air at 873 K cooling the cell against the loss and reaction heat). Powers and
+# energies are recorded: the solver's energy audit closes (tests/validation/test_sofc_audit.py).
 bgc: 1
 scenario: sofc_cell_steady
 model: sofc_cell.yaml
@@ -27,4 +25,4 @@ initial:
   C_I2.mass.q: "m_I*c_I*log(1076.30/T_0)"
 time: {end: 3000.0, dt: 5.0}
 solver: {method: Radau, rtol: 1.0e-8, atol: 1.0e-12}
-record: [states, efforts, flows, signals]
+record: [states, efforts, flows, powers, energies, signals]
