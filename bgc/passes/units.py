@@ -271,7 +271,7 @@ def _solve(e, need, known: dict, ev: _Eval) -> dict:
 
 
 def _dimensionless_arguments(e) -> list:
-    """The arguments of exp/log/trig functions in e, which must be dimensionless whatever
+    """The exp/log/trig functions in e, whose arguments must be dimensionless whatever
     the unit of e: `_solve` cannot reach them through e's target, because such a function
     is dimensionless however little is known of its argument (T = T_r·exp(θ(V, …)) says
     nothing about V through T). A log in a sum with other logs (log(a) − log(b)) is left
@@ -289,7 +289,7 @@ def _dimensionless_arguments(e) -> list:
                     visit(a)
             return
         if isinstance(x, _DIMLESS_FUNCS):
-            out.append(x.args[0])
+            out.append(x)
         for a in x.args:
             visit(a)
     visit(e)
@@ -393,6 +393,23 @@ def _seed(graph, known, ev, put) -> bool:
     return done
 
 
+def _arguments(equations, args, known, ev, put) -> bool:
+    """Units that only a function's argument fixes: exp/log arguments are dimensionless,
+    trig arguments angles. Tried late, before the flags, so that a unit found elsewhere
+    (an angle in rad reached through the bonds) is kept."""
+    done = False
+    for q, fargs in zip(equations, args):
+        if all(n in known for n in q.names):
+            continue
+        for f in fargs:
+            arg = f.args[0]
+            if ev(arg) is None:
+                need = U.unit("radian") if isinstance(f, (sp.sin, sp.cos, sp.tan)) else U.dimensionless()
+                for n, v in _solve(arg, need, known, ev).items():
+                    done |= put(n, v)
+    return done
+
+
 def _flags(equations, known, ev, put) -> bool:
     """A variable only ever given bare numbers (a flag set to 0 or 1, an if_ of numbers) is
     dimensionless; tried last, when nothing else fixes it."""
@@ -468,11 +485,6 @@ def infer_units(eqs, strict: bool = False) -> tuple[UnitTable, list[Diagnostic]]
         elif any(n not in known for n in q.names):
             for n, v in _solve(q.expr, known[q.target], known, ev).items():
                 put(n, v)
-        if any(n not in known for n in q.names):
-            for arg in dimless_args[i]:
-                if ev(arg) is None:
-                    for n, v in _solve(arg, U.dimensionless(), known, ev).items():
-                        put(n, v)
 
     def settle(last_resort):
         for i in range(len(equations)):
@@ -485,7 +497,10 @@ def infer_units(eqs, strict: bool = False) -> tuple[UnitTable, list[Diagnostic]]
                 queued.discard(item)
                 step(item)
             subset = [q for q, a in zip(equations, active) if a]
-            if not _seed(graph, known, ev, put) and not (last_resort and _flags(subset, known, ev, put)):
+            if _seed(graph, known, ev, put):
+                continue
+            if not (last_resort and (_arguments(equations, dimless_args, known, ev, put)
+                                     or _flags(subset, known, ev, put))):
                 break
 
     # Each side of a transformer or gyrator first takes its units from its own elements, so
