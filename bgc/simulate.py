@@ -893,6 +893,10 @@ def run_prepared(prep: Prepared, progress=None, timeout: float | None = None, in
         warnings.simplefilter("ignore", RuntimeWarning)
         atol = solver_atol(s.atol, s.rtol, len(prep.x0), audit, _gross_power(mod, prep) if audit else 0.0,
                            float(prep.t_eval[-1] - prep.t_eval[0]))
+        if audit and not hasattr(mod, "audit_jac"):
+            # without their Jacobian rows (models with implicit blocks) the audit integrals stay
+            # out of step-size control altogether, or stiff runs crawl
+            atol[-2:] = np.inf
         if fun is not None:
             outcome = (integrator or integrate_ode)(fun, jac, prep.t_eval[0], y0, prep.t_eval, bps, s.method,
                                                     s.rtol, atol, s.max_step, s.first_step, progress, names,
