@@ -271,6 +271,32 @@ def _solve(e, need, known: dict, ev: _Eval) -> dict:
     return {}
 
 
+def _dimensionless_arguments(e) -> list:
+    """The exp/log/trig functions in e, whose arguments must be dimensionless whatever
+    the unit of e: `_solve` cannot reach them through e's target, because such a function
+    is dimensionless however little is known of its argument (T = T_r·exp(θ(V, …)) says
+    nothing about V through T). A log in a sum with other logs (log(a) − log(b)) is left
+    out: only the product of their arguments need be dimensionless."""
+    out = []
+
+    def visit(x):
+        if isinstance(x, sp.Add):
+            logs = [a for a in x.args if isinstance(a.as_coeff_Mul()[1], sp.log) and a.as_coeff_Mul()[0].is_Rational]
+            grouped = set(logs) if len(logs) > 1 else set()
+            for a in x.args:
+                if a in grouped:
+                    visit(a.as_coeff_Mul()[1].args[0])   # inside the log: its own functions
+                else:
+                    visit(a)
+            return
+        if isinstance(x, _DIMLESS_FUNCS):
+            out.append(x)
+        for a in x.args:
+            visit(a)
+    visit(e)
+    return out
+
+
 # ---------------------------------------------------------------------------------------------
 # the pass
 
@@ -375,6 +401,23 @@ def _seed(graph, known, ev, put) -> bool:
     return done
 
 
+def _arguments(equations, args, known, ev, put) -> bool:
+    """Units that only a function's argument fixes: exp/log arguments are dimensionless,
+    trig arguments angles. Tried late, before the flags, so that a unit found elsewhere
+    (an angle in rad reached through the bonds) is kept."""
+    done = False
+    for q, fargs in zip(equations, args):
+        if all(n in known for n in q.names):
+            continue
+        for f in fargs:
+            arg = f.args[0]
+            if ev(arg) is None:
+                need = U.unit("radian") if isinstance(f, (sp.sin, sp.cos, sp.tan)) else U.dimensionless()
+                for n, v in _solve(arg, need, known, ev).items():
+                    done |= put(n, v)
+    return done
+
+
 def _flags(equations, known, ev, put) -> bool:
     """A variable only ever given bare numbers (a flag set to 0 or 1, an if_ of numbers) is
     dimensionless; tried last, when nothing else fixes it."""
@@ -428,6 +471,7 @@ def infer_units(eqs, strict: bool = False, diagnose: bool = True) -> tuple[UnitT
     queue: deque = deque()
     queued: set = set()
     active = [True] * len(equations)
+    dimless_args = [_dimensionless_arguments(q.expr) for q in equations]
 
     def push(item):
         if item not in queued:
@@ -480,7 +524,10 @@ def infer_units(eqs, strict: bool = False, diagnose: bool = True) -> tuple[UnitT
                 queued.discard(item)
                 step(item)
             subset = [q for q, a in zip(equations, active) if a]
-            if not _seed(graph, known, ev, put) and not (last_resort and _flags(subset, known, ev, put)):
+            if _seed(graph, known, ev, put):
+                continue
+            if not (last_resort and (_arguments(equations, dimless_args, known, ev, put)
+                                     or _flags(subset, known, ev, put))):
                 break
 
     # Each side of a transformer or gyrator first takes its units from its own elements, so
