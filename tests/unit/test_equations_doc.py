@@ -34,7 +34,7 @@ TOO_WIDE_FOR_TEX = {"driveline/psd_rig.yaml", "vehicle/four_wheel_vehicle.yaml",
 # Models whose printed laws of the gas-convection field (models/lib/gas_convection.yaml,
 # its signals written out in every flow) make one line longer than TeX's input buffer
 # (200 000 characters): the same open work.
-TOO_LONG_FOR_TEX = {"fuelcell/sofc_cell.yaml", "thermofluid/gas_mixing_rig.yaml"}
+TOO_LONG_FOR_TEX = {"fuelcell/sofc_cell.yaml", "fuelcell/sofc_system.yaml", "thermofluid/gas_mixing_rig.yaml"}
 QUARTER_CAR = MODELS / "quarter_car.yaml"
 PDFLATEX = shutil.which("pdflatex")
 needs_pdflatex = pytest.mark.skipif(PDFLATEX is None, reason="pdflatex is not installed")

@@ -104,7 +104,7 @@ def test_the_grammar_check_can_fail():
 # the gas-mixture C-field's log((m1 R1 T_r/(V p_r))²) gets a dimensional argument from the
 # unit inference of the species signals bound into it; the four-wheel vehicle's speed
 # controller adds its anti-windup back-calculation (a torque) to the speed error.
-UNIT_WARNINGS_KNOWN = {"sofc_cell", "gas_mixing_rig", "four_wheel_vehicle"}
+UNIT_WARNINGS_KNOWN = {"sofc_cell", "sofc_system", "gas_mixing_rig", "four_wheel_vehicle"}
 
 
 @pytest.mark.parametrize("path", [pytest.param(m, marks=pytest.mark.xfail(
