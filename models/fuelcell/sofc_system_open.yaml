@@ -3,7 +3,11 @@
 # load current stepped to 80 A at 500 s and to 90 A at 2000 s (10 ms ramps), the four
 # valves moved in proportion to the current (feedforward), the PI loop off. FU and OU
 # stay at their design values; the cell temperature drifts (less heat per unit of air
-# at the lower current density).
+# at the lower current density). Measured: the cathode gas temperature rises by 13.2 K
+# by 2000 s and stands 14.4 K above its initial value at 4000 s (the air, recuperated
+# more effectively at the lower flow, enters up to 48 K hotter); FU 0.79999 throughout;
+# anode − cathode pressure difference below 0.06 Pa (linear valves moved together keep
+# the channel pressures).
 bgc: 1
 scenario: sofc_system_open
 model: sofc_system.yaml
