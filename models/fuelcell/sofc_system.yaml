@@ -145,7 +145,9 @@ signals:
   # control (§9.6)
   x_ff:     {type: function, expr: "i_load/i_0", description: "primary controller: every valve position proportional to the current"}
   T_ca_m:   {type: lag, input: "ca.T_gas", tau: tau_T, description: "measured cathode gas temperature (thermocouple lag) [K]"}
-  pi_ca:    {type: pid, input: "closed_loop*(T_ca_m - T_set)", kp: k_p, ki: k_i, min: u_min, max: u_max,
+  # tf: the PI has no derivative term (kd = 0), so the derivative filter state is unused; a
+  # 1 s filter keeps that state from being a 10 ms mode the solver must resolve
+  pi_ca:    {type: pid, input: "closed_loop*(T_ca_m - T_set)", kp: k_p, ki: k_i, tf: 1.0, min: u_min, max: u_max,
              description: "secondary PI on the cathode gas temperature (error T_ca − T_set: too hot, more air)"}
   x_ai:     {type: function, expr: "x_ff", description: anode inlet valve position}
   x_ao:     {type: function, expr: "x_ff", description: anode outlet valve position}

@@ -157,7 +157,7 @@ import math
 import numpy
 
 MODEL = 'sofc_system'
-MODEL_SHA256 = '7b95f60a9c288ec9c970d2759b8dbc02a0f3f8e710bf6dcf92beedfb42c532b3'
+MODEL_SHA256 = 'ebb7aaaabe57eeb313c081eb458beda541a70148007a6c54a857aaa6c32bc189'
 BGC_VERSION = '0.1.0'
 CODEGEN_VERSION = 2
 STATES = ('an.gas.V.q', 'an.gas.S.q', 'an.gas.m1.q', 'an.gas.m2.q', 'ca.gas.V.q', 'ca.gas.S.q', 'ca.gas.m1.q', 'ca.gas.m2.q', 'C_as.mass.q', 'C_el.mass.q', 'C_cs.mass.q', 'C_I1.mass.q', 'C_I2.mass.q', 'ab.gas_ab.q', 'hx1.fluid_h.q', 'hx1.fluid_c.q', 'hx2.fluid_h.q', 'hx2.fluid_c.q', 'T_ca_m.y', 'pi_ca.i', 'pi_ca.d', 'm_ex_s.y', 'm_fuel_s.y', 'm_air_s.y')
@@ -401,7 +401,7 @@ def rhs(t, x, u, p):
     hx2__c_out__f = -cp_air*hx2__fluid_c__e*m_air_s__y
     hx2__b6__f = hx2__c_in__f + hx2__c_out__f + hx2__transfer__f
     m_ex = ab__out_H2O + ab__out_O2 + co__conv__m2_a__f
-    return numpy.array([0, b8__f, b9__f, b10__f, 0, b24__f, b25__f, b26__f, b52__f, b53__f, b54__f, b63__f, b66__f, ab__b3__f, hx1__b3__f, hx1__b6__f, hx2__b3__f, hx2__b6__f, (ca__gas__S__e - T_ca_m__y)/tau_T, ((0) if (u_min >= k_i*pi_ca__i + closed_loop*k_p*(T_ca_m__y - T_set)) and (closed_loop*(T_ca_m__y - T_set) < 0) else (((0) if (u_max <= k_i*pi_ca__i + closed_loop*k_p*(T_ca_m__y - T_set)) and (closed_loop*(T_ca_m__y - T_set) > 0) else (closed_loop*(T_ca_m__y - T_set))))), -100.0*pi_ca__d + 100.0*closed_loop*(T_ca_m__y - T_set), (m_ex - m_ex_s__y)/tau_m, (ai__conv__m1_a__f + ai__conv__m2_a__f - m_fuel_s__y)/tau_m, (ci__conv__m1_a__f + ci__conv__m2_a__f - m_air_s__y)/tau_m])
+    return numpy.array([0, b8__f, b9__f, b10__f, 0, b24__f, b25__f, b26__f, b52__f, b53__f, b54__f, b63__f, b66__f, ab__b3__f, hx1__b3__f, hx1__b6__f, hx2__b3__f, hx2__b6__f, (ca__gas__S__e - T_ca_m__y)/tau_T, ((0) if (u_min >= k_i*pi_ca__i + closed_loop*k_p*(T_ca_m__y - T_set)) and (closed_loop*(T_ca_m__y - T_set) < 0) else (((0) if (u_max <= k_i*pi_ca__i + closed_loop*k_p*(T_ca_m__y - T_set)) and (closed_loop*(T_ca_m__y - T_set) > 0) else (closed_loop*(T_ca_m__y - T_set))))), -1.0*pi_ca__d + 1.0*closed_loop*(T_ca_m__y - T_set), (m_ex - m_ex_s__y)/tau_m, (ai__conv__m1_a__f + ai__conv__m2_a__f - m_fuel_s__y)/tau_m, (ci__conv__m1_a__f + ci__conv__m2_a__f - m_air_s__y)/tau_m])
 
 
 JAC_SHAPE = (24, 24)
@@ -1107,8 +1107,8 @@ def jac_values(t, x, u, p):
         -_d11_rd1__rf__a__f, _d11_b63__f, -_d12_cv3__rf__b__f, -_d12_rd2__rf__a__f, _d12_b66__f, _d13_ab__h_out__f, _d13_hx1__b3__f, _d13_hx1__transfer__f,
         _d14_hx1__h_out__f, _d14_hx2__b3__f, _d14_hx2__transfer__f, -_d15_ai__conv__S_b__f, -_d15_ai__conv__m1_b__f, -_d15_ai__conv__m2_b__f, _d15_hx1__c_out__f, _d15_ai__conv__m1_a__f/tau_m + _d15_ai__conv__m2_a__f/tau_m,
         _d16_hx2__h_out__f, -_d17_ci__conv__S_b__f, -_d17_ci__conv__m1_b__f, -_d17_ci__conv__m2_b__f, _d17_hx2__c_out__f, _d17_ci__conv__m1_a__f/tau_m + _d17_ci__conv__m2_a__f/tau_m, _d18_b24__f, _d18_b25__f,
-        _d18_b26__f, _d18_ab__b3__f, -1/tau_T, ((0) if (u_min >= k_i*pi_ca__i + closed_loop*k_p*(T_ca_m__y - T_set)) and (closed_loop*(T_ca_m__y - T_set) < 0) else (((0) if (u_max <= k_i*pi_ca__i + closed_loop*k_p*(T_ca_m__y - T_set)) and (closed_loop*(T_ca_m__y - T_set) > 0) else (closed_loop)))), 100.0*closed_loop, _d18_m_ex/tau_m, _d18_ci__conv__m1_a__f/tau_m + _d18_ci__conv__m2_a__f/tau_m, _d19_b24__f,
-        _d19_b25__f, _d19_b26__f, _d19_ab__b3__f, _d19_m_ex/tau_m, _d19_ci__conv__m1_a__f/tau_m + _d19_ci__conv__m2_a__f/tau_m, -100.0, _d21_hx1__b3__f, _d21_hx1__transfer__f,
+        _d18_b26__f, _d18_ab__b3__f, -1/tau_T, ((0) if (u_min >= k_i*pi_ca__i + closed_loop*k_p*(T_ca_m__y - T_set)) and (closed_loop*(T_ca_m__y - T_set) < 0) else (((0) if (u_max <= k_i*pi_ca__i + closed_loop*k_p*(T_ca_m__y - T_set)) and (closed_loop*(T_ca_m__y - T_set) > 0) else (closed_loop)))), 1.0*closed_loop, _d18_m_ex/tau_m, _d18_ci__conv__m1_a__f/tau_m + _d18_ci__conv__m2_a__f/tau_m, _d19_b24__f,
+        _d19_b25__f, _d19_b26__f, _d19_ab__b3__f, _d19_m_ex/tau_m, _d19_ci__conv__m1_a__f/tau_m + _d19_ci__conv__m2_a__f/tau_m, -1.0, _d21_hx1__b3__f, _d21_hx1__transfer__f,
         _d21_hx2__b3__f, _d21_hx2__transfer__f, -1/tau_m, -_d22_hx1__transfer__f, _d22_hx1__b6__f, -1/tau_m, -_d23_hx2__transfer__f, _d23_hx2__b6__f,
         -1/tau_m,
     ]
