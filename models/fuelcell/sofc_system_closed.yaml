@@ -4,7 +4,7 @@
 # valves: the air flow is cut at the lower current and the temperature comes back to its
 # set point. Measured: T_ca within −0.37/+1.88 K of the set point after the first step
 # and −0.90/+0.17 K after the second, back within 0.04 K before 2000 s and at 4000 s
-# (PI output +0.050 at 80 A, +0.025 at 90 A; OU 0.114 and 0.119); FU 0.79999; the
+# (PI output +0.050 at 80 A, +0.025 at 90 A; OU 0.118 and 0.122, 0.114 at its lowest); FU 0.79999; the
 # anode − cathode pressure difference at most 3.3 Pa (the chapter reports about 62 Pa
 # with its isentropic-nozzle valves).
 bgc: 1
