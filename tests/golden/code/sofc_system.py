@@ -157,7 +157,7 @@ import math
 import numpy
 
 MODEL = 'sofc_system'
-MODEL_SHA256 = 'ebb7aaaabe57eeb313c081eb458beda541a70148007a6c54a857aaa6c32bc189'
+MODEL_SHA256 = '8bc70fea534c7bea526e993ea455dcdbd2968d3c1f4a686c76a762658b2c15ec'
 BGC_VERSION = '0.1.0'
 CODEGEN_VERSION = 2
 STATES = ('an.gas.V.q', 'an.gas.S.q', 'an.gas.m1.q', 'an.gas.m2.q', 'ca.gas.V.q', 'ca.gas.S.q', 'ca.gas.m1.q', 'ca.gas.m2.q', 'C_as.mass.q', 'C_el.mass.q', 'C_cs.mass.q', 'C_I1.mass.q', 'C_I2.mass.q', 'ab.gas_ab.q', 'hx1.fluid_h.q', 'hx1.fluid_c.q', 'hx2.fluid_h.q', 'hx2.fluid_c.q', 'T_ca_m.y', 'pi_ca.i', 'pi_ca.d', 'm_ex_s.y', 'm_fuel_s.y', 'm_air_s.y')
