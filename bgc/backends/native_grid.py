@@ -8,7 +8,7 @@ native backend hands build_signals this stand-in for the module instead: the sam
 except that these three functions loop over the grid in C (bgc_eval_grid in
 cvode_driver.c) and return only the signals the scenario records.
 
-Each function is first compared with the Python module at the grid's first and last
+Each function is first compared with the Python module at the grid's first, middle and last
 points (the same tolerances as tests/unit/test_c_module.py: 1e-12 of the values' scale,
 1e-9 with implicit blocks, NaN where Python has NaN); where it differs, or where the C
 function fails at a point, that function falls back to the Python module for the run.
@@ -67,7 +67,9 @@ class GridModule:
         (Python computes it): C disagrees with Python at the probe points, or failed."""
         T = np.ascontiguousarray(np.atleast_1d(np.asarray(t, dtype=float)))
         k = len(T)
-        if not k or size != len(order) or not wanted:
+        # a single point (the audit's gross power at the start) is Python's to evaluate: a
+        # verdict probed there alone (often all zeros) would not test C at all
+        if k < 2 or size != len(order) or not wanted:
             return None
         nx, nu = len(self._module.STATES), self._counts.get("N_INPUTS", 0)
         Xc = np.ascontiguousarray(np.asarray(X, dtype=float).reshape(nx, k))
@@ -79,7 +81,7 @@ class GridModule:
         P = np.ascontiguousarray(np.asarray(p if len(p) else [0.0], dtype=float))
         key = (self._library, fname, tuple(wanted))
         if key not in _verdicts:
-            probe = np.unique([0, k - 1])
+            probe = np.unique([0, k // 2, k - 1])
             _verdicts[key] = self._agrees(fname, T[probe], Xc[:, probe], Uc[:, probe], p, P, pick, wanted)
         if not _verdicts[key]:
             return None

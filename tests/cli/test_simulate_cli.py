@@ -265,7 +265,10 @@ def test_diverging_scenario_exits_4_with_partial_results(tmp_path, capsys, model
     t_reported = float(m.group(1))
     assert "spring.q" in err                       # names the states
     if t_fail is not None:
-        assert t_reported == pytest.approx(t_fail, rel=2e-2)
+        # the last state the solver accepted: within its last step of the true failure (the
+        # default rtol 1e-3, with the audit integrals at rtol x span x gross power, takes
+        # steps of a few % of t there)
+        assert t_reported == pytest.approx(t_fail, rel=5e-2)
     assert "partial results" in err and str(out) in err
     # the partial file: marked failed, holds the run up to the failure
     r = read_results(out)
