@@ -1,6 +1,7 @@
 """C and I: the energy-storing one-ports."""
 from __future__ import annotations
 
+import math
 from functools import lru_cache
 
 import sympy as sp
@@ -109,12 +110,11 @@ def _by_antiderivative(integrand, s, lo, hi):
 
 
 def _agrees_with_quadrature(integrand, result, s, lo, hi, samples: int = 12) -> bool:
-    """The closed form against scipy's quadrature at seeded random values of the free symbols.
+    """The closed form against adaptive quadrature at seeded random values of the free symbols.
     Samples where either side is not a finite real (a law outside its domain) are skipped;
     with none left the closed form is kept, as it was before this check."""
     import math
     import random
-    from scipy.integrate import quad
     free = sorted((integrand.free_symbols | result.free_symbols) - {s}, key=str)
     rng = random.Random(0)
     limit_symbols = sp.sympify(hi).free_symbols
@@ -130,7 +130,7 @@ def _agrees_with_quadrature(integrand, result, s, lo, hi, samples: int = 12) -> 
                   else rng.uniform(0.2, 1.5) if rng.random() < 0.75 else rng.uniform(-1.5, 1.5) for x in free]
         try:
             a, b, closed = float(lo_f(*values)), float(hi_f(*values)), float(res_f(*values))
-            numeric, _ = quad(lambda t: float(f(t, *values)), a, b, limit=200, epsabs=1e-13, epsrel=1e-11)
+            numeric = _adaptive_simpson(lambda t: float(f(t, *values)), a, b)
         except (ValueError, TypeError, ZeroDivisionError, OverflowError):
             continue
         if not (math.isfinite(closed) and math.isfinite(numeric)):
@@ -139,6 +139,33 @@ def _agrees_with_quadrature(integrand, result, s, lo, hi, samples: int = 12) -> 
         if abs(closed - numeric) > 1e-7 * max(1.0, abs(numeric)):
             return False
     return True
+
+
+def _adaptive_simpson(f, a: float, b: float, tol: float = 1e-11, max_intervals: int = 20_000) -> float:
+    """∫ f from a to b by adaptive Simpson with Richardson's correction, nan when it does not
+    converge within max_intervals (a pole). It refines around kinks of min/max laws. Ours, not
+    scipy's quad: importing scipy.integrate alone cost `bgc check` 0.6 s."""
+    if a == b:
+        return 0.0
+    fa, fm, fb = f(a), f((a + b) / 2), f(b)
+    whole = (b - a) / 6 * (fa + 4 * fm + fb)
+    stack = [(a, b, fa, fm, fb, whole, tol * max(1.0, abs(whole)))]
+    total, intervals = 0.0, 0
+    while stack:
+        a, b, fa, fm, fb, whole, eps = stack.pop()
+        m = (a + b) / 2
+        flm, frm = f((a + m) / 2), f((m + b) / 2)
+        left, right = (m - a) / 6 * (fa + 4 * flm + fm), (b - m) / 6 * (fm + 4 * frm + fb)
+        delta = left + right - whole
+        intervals += 1
+        if abs(delta) <= 15 * eps or abs(b - a) <= 1e-13 * max(1.0, abs(a)):
+            total += left + right + delta / 15
+        elif intervals > max_intervals:
+            return math.nan
+        else:
+            stack.append((a, m, fa, flm, fm, left, eps / 2))
+            stack.append((m, b, fm, frm, fb, right, eps / 2))
+    return total
 
 
 def _energy(law_fn, var):
