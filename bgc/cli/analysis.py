@@ -95,12 +95,8 @@ def _poly_terms(c) -> list[str]:
 
 
 def _coef_tex(x: float) -> str:
-    """6 significant digits; 5.2e+07 as 5.2\\cdot 10^{7}\\,."""
-    text = f"{x:.6g}"
-    if "e" not in text:
-        return text
-    mant, exp = text.split("e")
-    return f"{mant} \\cdot 10^{{{int(exp)}}}\\,"
+    """6 significant digits; 5.2e+07 as 5.2\\cdot 10^{7}\\, (a thin space before the s)."""
+    return _number_tex(x, digits=6, after_power="\\,")
 
 
 def _poly_tex(c) -> str:
@@ -149,13 +145,13 @@ def _tf_rows(tfs) -> list[str]:
 _MATRIX_COLUMNS = 10
 
 
-def _number_tex(x: float) -> str:
-    """4 significant digits; 1.6e+05 as 1.6\\cdot 10^{5}."""
-    text = f"{x:.4g}"
+def _number_tex(x: float, digits: int = 4, after_power: str = "") -> str:
+    """`digits` significant digits; 1.6e+05 as 1.6\\cdot 10^{5}."""
+    text = f"{x:.{digits}g}"
     if "e" not in text:
         return text
     mant, exp = text.split("e")
-    return f"{mant} \\cdot 10^{{{int(exp)}}}"
+    return f"{mant} \\cdot 10^{{{int(exp)}}}{after_power}"
 
 
 def _bmatrix(M, cols) -> str:
