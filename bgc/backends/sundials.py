@@ -29,6 +29,16 @@ def _require_sksundae():
         raise UsageError("--backend c needs scikit-sundae and cffi: pip install 'bgc[c]'") from None
 
 
+def _require_cffi():
+    # both integrators load the compiled model with cffi; without it the native driver would
+    # fail only after building, with an ImportError
+    try:
+        import cffi  # noqa: F401
+    except ImportError:
+        raise UsageError("--backend c needs cffi (and scikit-sundae, or SUNDIALS' headers for the "
+                         "native driver): pip install 'bgc[c]'") from None
+
+
 def compiled_model(prep):
     """The CModel of a prepared scenario's model (generated C and library from the cache)."""
     from .c_build import CModel, build_library
@@ -409,6 +419,7 @@ def run_prepared_c(prep, progress=None, timeout=None, integrator: str | None = N
     through scikit-sundae, calling the compiled functions from Python) or "auto" (native
     when it can be built)."""
     import sys
+    _require_cffi()
     gc, library = _compiled(prep)
     which, why = choose_integrator(integrator)
     if which == "native":

@@ -150,6 +150,17 @@ def test_backend_c_refuses_clearly_without_a_compiler(monkeypatch, cache, capsys
     assert rc == 2 and "no C compiler" in err
 
 
+def test_backend_c_refuses_clearly_without_cffi(monkeypatch, cache, capsys, tmp_path):
+    # a plain install (`pip install -e '.[plot]'`) has no cffi: a usage error naming the extra,
+    # not an ImportError after the build
+    import sys
+    monkeypatch.setitem(sys.modules, "cffi", None)
+    rc = bgc_main(["simulate", str(MODELS / "quarter_car_bump.yaml"), "--backend", "c",
+                   "-o", str(tmp_path / "r.h5")])
+    err = capsys.readouterr().err
+    assert rc == 2 and "needs cffi" in err and "bgc[c]" in err and "Traceback" not in err
+
+
 def test_unknown_backend_is_a_usage_error(capsys):
     rc = bgc_main(["simulate", str(MODELS / "quarter_car_bump.yaml"), "--backend", "fortran"])
     assert rc == 2 and "--backend" in capsys.readouterr().err
