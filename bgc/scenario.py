@@ -171,7 +171,9 @@ class ScenarioFile(Strict):
         default_factory=dict,
         description="initial state by name: a number, an expression of parameters and of other initial values "
                     "(safe parser), or 'steady' (solve for a vanishing rate); 'steady' for the whole mapping "
-                    "solves every state. States not listed keep the model's value (default 0)")
+                    "solves every state; the entry 'steady: all' in a mapping solves every state from the "
+                    "mapping's other values as the starting guess. States not listed keep the model's value "
+                    "(default 0)")
     time: TimeSpec
     solver: SolverSpec = Field(default_factory=SolverSpec)
     record: list[Union[Record, str]] = Field(
