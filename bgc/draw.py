@@ -289,6 +289,11 @@ def render(dot_text: str, fmt: str) -> bytes:
         out = Path(tmp) / f"graph.{fmt}"
         proc = subprocess.run(cmd + [f"-T{fmt}", *extra, str(src), "-o", str(out)],
                               capture_output=True, text=True, timeout=300)
+        if proc.returncode != 0 and "init_rank" in proc.stderr:
+            # dot's classic ranking fails on some clustered graphs ("trouble in init_rank",
+            # sofc_system with Graphviz 2.43); its newer ranker lays them out
+            proc = subprocess.run(cmd + [f"-T{fmt}", "-Gnewrank=true", *extra, str(src), "-o", str(out)],
+                                  capture_output=True, text=True, timeout=300)
         if proc.returncode != 0 or not out.exists():
             raise BgcError(f"{Path(cmd[0]).name} failed to render {fmt}: {proc.stderr.strip()[:500]}")
         return out.read_bytes()
