@@ -113,7 +113,6 @@ def _agrees_with_quadrature(integrand, result, s, lo, hi, samples: int = 12) -> 
     """The closed form against adaptive quadrature at seeded random values of the free symbols.
     Samples where either side is not a finite real (a law outside its domain) are skipped;
     with none left the closed form is kept, as it was before this check."""
-    import math
     import random
     free = sorted((integrand.free_symbols | result.free_symbols) - {s}, key=str)
     rng = random.Random(0)
